@@ -1,0 +1,40 @@
+# Two commands do everything on a fresh machine:
+#   make demo   set up .venv (no torch) and run the demo on the shipped default field
+#   make test   set up .venv with the training stack and run the whole test suite
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+PIP := $(VENV)/bin/pip
+# The torch / torchvision pair that installs from these machines' local disk (see README, "Torch").
+TORCH_PINS ?= torch==2.14.1 torchvision==0.29.1
+
+.PHONY: demo test venv venv-train lint bench clean-venv
+
+$(VENV)/.base: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PIP) install --quiet --upgrade pip
+	$(PIP) install --quiet -e .
+	touch $@
+
+$(VENV)/.train: $(VENV)/.base
+	$(PIP) install --quiet $(TORCH_PINS)
+	$(PIP) install --quiet -e '.[train,dev]'
+	touch $@
+
+venv: $(VENV)/.base
+venv-train: $(VENV)/.train
+
+demo: $(VENV)/.base
+	$(VENV)/bin/overfomo demo
+
+test: $(VENV)/.train
+	$(PY) -m pytest -q
+
+lint: $(VENV)/.train
+	$(VENV)/bin/ruff check .
+
+bench: $(VENV)/.train
+	for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+
+clean-venv:
+	rm -rf $(VENV)

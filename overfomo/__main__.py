@@ -1,0 +1,3 @@
+from overfomo.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,100 @@
+"""The `overfomo` command: one entry point, one module per subcommand under `overfomo/commands/`.
+
+Each command module defines `register(subparsers)`, which adds its parser and sets `handler` to a function
+`handler(args) -> int`. Command modules import their heavy dependencies inside the handler so that
+`overfomo --help` and light commands start fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import logging
+import sys
+
+from mission.errors import UserError
+from overfomo import __version__
+
+# The order the data flows in: plan -> fly (bridge <-> companion) -> stitch -> score.
+COMMAND_MODULES = (
+    "overfomo.commands.field",
+    "overfomo.commands.plan",
+    "overfomo.commands.sitl",
+    "overfomo.commands.fly",
+    "overfomo.commands.stitch",
+    "overfomo.commands.score",
+    "overfomo.commands.evaluate",
+    "overfomo.commands.train",
+    "overfomo.commands.calibrate_law",
+    "overfomo.commands.demo",
+)
+
+EXIT_USER_ERROR = 2
+EXIT_INTERNAL_ERROR = 1
+EXIT_INTERRUPTED = 130
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports errors as one line and exit 2, like every other user error."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="overfomo",
+        description=(
+            "Adaptive-speed drone surveys for precision agriculture. Plan a Spanning-Tree-Coverage survey, "
+            "fly it (a real autopilot or the built-in SITL bridge) while an onboard segmentation model "
+            "adapts the speed once a second, then stitch, segment and score the images."
+        ),
+        epilog="Run `overfomo COMMAND --help` for each command. Start with `overfomo demo`.",
+    )
+    parser.add_argument("--version", action="version", version=f"overfomo {__version__}")
+    parser.add_argument("-v", "--verbose", action="store_true", help="log debug messages")
+    parser.add_argument("--debug", action="store_true", help="show the traceback of an internal error")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for module_name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(module_name)
+        except ModuleNotFoundError as exc:
+            if exc.name != module_name:
+                raise
+            continue  # a command still being built
+        module.register(subparsers)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    logging.basicConfig(
+        level=logging.DEBUG if args.verbose else logging.INFO,
+        format="%(levelname)s %(name)s: %(message)s" if args.verbose else "%(message)s",
+    )
+    if not getattr(args, "handler", None):
+        parser.print_help(sys.stderr)
+        return EXIT_USER_ERROR
+    prog = f"overfomo {args.command}"
+    try:
+        return int(args.handler(args) or 0)
+    except UserError as exc:
+        print(f"{prog}: error: {exc}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except MemoryError:
+        print(f"{prog}: error: out of memory; try a smaller field or tile size", file=sys.stderr)
+        return EXIT_INTERNAL_ERROR
+    except Exception as exc:  # noqa: BLE001 - the one place that turns bugs into a line, not a traceback
+        if args.debug:
+            raise
+        print(f"{prog}: internal error: {type(exc).__name__}: {exc} (rerun with --debug for the traceback)",
+              file=sys.stderr)
+        return EXIT_INTERNAL_ERROR
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
