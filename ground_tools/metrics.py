@@ -1,0 +1,116 @@
+"""Scores of a rebuilt orthomosaic, pure: arrays in, numbers and arrays out.
+
+- IoU per class (DESIGN.md "Evaluation protocol"): pixels that no frame covered count as predicted
+  background, so a flight that misses a weed patch loses that patch's IoU.
+- Coverage: the fraction of the field that at least one frame saw.
+- SSIM (Wang et al. 2004) with their parameters as scikit-image spells them: an 11 x 11 Gaussian window
+  with sigma 1.5 (gaussian_weights=True, sigma=1.5) and population statistics (use_sample_covariance=False),
+  on luminance with a data range of 255.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+BACKGROUND, CROP, WEED = 0, 1, 2
+CLASS_NAMES = {BACKGROUND: "background", CROP: "crop", WEED: "weed"}
+SSIM_PARAMS = {"gaussian_weights": True, "sigma": 1.5, "use_sample_covariance": False}
+
+
+def _check_same_shape(**arrays: np.ndarray) -> None:
+    shapes = {name: a.shape[:2] for name, a in arrays.items() if a is not None}
+    if len(set(shapes.values())) > 1:
+        raise ValueError(f"arrays must share one grid, got {shapes}")
+
+
+def effective_prediction(predicted: np.ndarray, covered: np.ndarray) -> np.ndarray:
+    """The labels a flight produced: the model's where a frame saw the ground, background elsewhere."""
+    _check_same_shape(predicted=predicted, covered=covered)
+    return np.where(covered, predicted, BACKGROUND).astype(np.uint8)
+
+
+def iou_per_class(
+    predicted: np.ndarray,
+    truth: np.ndarray,
+    *,
+    covered: np.ndarray | None = None,
+    valid: np.ndarray | None = None,
+    classes: tuple[int, ...] = (CROP, WEED),
+) -> dict[int, float | None]:
+    """IoU = |P & T| / |P | T| per class, over the `valid` pixels (all when None). Uncovered pixels are
+    predicted background. A class absent from both prediction and truth has no IoU (None)."""
+    _check_same_shape(predicted=predicted, truth=truth, covered=covered, valid=valid)
+    labels = predicted if covered is None else effective_prediction(predicted, covered)
+    if valid is not None:
+        labels, truth = labels[valid], truth[valid]
+    result: dict[int, float | None] = {}
+    for cls in classes:
+        pred_c, true_c = labels == cls, truth == cls
+        union = int(np.count_nonzero(pred_c | true_c))
+        result[cls] = None if union == 0 else int(np.count_nonzero(pred_c & true_c)) / union
+    return result
+
+
+def coverage_fraction(covered: np.ndarray, region: np.ndarray | None = None) -> float:
+    """Fraction of `region` (the field; everything when None) that at least one frame covered."""
+    _check_same_shape(covered=covered, region=region)
+    if region is None:
+        return float(np.count_nonzero(covered)) / max(1, covered.size)
+    total = int(np.count_nonzero(region))
+    return 0.0 if total == 0 else int(np.count_nonzero(covered & region)) / total
+
+
+def luminance(rgb: np.ndarray) -> np.ndarray:
+    """ITU-R BT.601 luma of an RGB image, float32 in [0, 255]."""
+    if rgb.ndim == 2:
+        return rgb.astype(np.float32)
+    weights = np.array([0.299, 0.587, 0.114], dtype=np.float32)
+    return rgb[..., :3].astype(np.float32) @ weights
+
+
+@dataclass(frozen=True, kw_only=True)
+class SsimResult:
+    mean: float | None  # mean SSIM over the scored pixels; None when nothing was scored
+    map: np.ndarray  # float32 H x W, NaN where not scored
+    scored: np.ndarray  # bool H x W: covered by the mosaic and valid in the reference
+
+
+def ssim_map(reference: np.ndarray, test: np.ndarray, *, mask: np.ndarray | None = None) -> SsimResult:
+    """SSIM of `test` against `reference` (RGB or grey, uint8 range) with Wang et al.'s parameters.
+
+    Outside `mask` (pixels the mosaic did not cover), `test` takes the reference's values before
+    filtering, so that windows at the edge of the coverage judge only what the frames contributed; the map
+    is reported (and averaged) over the mask only."""
+    from skimage.metrics import structural_similarity
+
+    _check_same_shape(reference=reference, test=test, mask=mask)
+    ref, tst = luminance(reference), luminance(test)
+    if mask is not None:
+        tst = np.where(mask, tst, ref)
+    else:
+        mask = np.ones(ref.shape, dtype=bool)
+    if min(ref.shape) < 7:
+        raise ValueError(f"SSIM needs images of at least 7 x 7 px, got {ref.shape}")
+    _, full = structural_similarity(ref, tst, data_range=255.0, full=True, **SSIM_PARAMS)
+    full = full.astype(np.float32)
+    full[~mask] = np.nan
+    mean = float(np.nanmean(full)) if mask.any() else None
+    return SsimResult(mean=mean, map=full, scored=mask)
+
+
+def ssim_histogram(ssim: SsimResult, *, bins: int = 50) -> dict:
+    """Histogram of the SSIM map over the scored pixels, as fractions of them, on [-1, 1]."""
+    values = ssim.map[ssim.scored]
+    counts, edges = np.histogram(values, bins=bins, range=(-1.0, 1.0))
+    total = max(1, int(counts.sum()))
+    return {"edges": edges.tolist(), "fraction": (counts / total).tolist(), "count": int(counts.sum())}
+
+
+def confusion_matrix(predicted: np.ndarray, truth: np.ndarray, *, n_classes: int = 3) -> np.ndarray:
+    """counts[true, predicted] over all pixels of two label arrays (values >= n_classes are ignored)."""
+    _check_same_shape(predicted=predicted, truth=truth)
+    p, t = predicted.ravel().astype(np.int64), truth.ravel().astype(np.int64)
+    keep = (p < n_classes) & (t < n_classes)
+    return np.bincount(t[keep] * n_classes + p[keep], minlength=n_classes * n_classes).reshape(n_classes, n_classes)

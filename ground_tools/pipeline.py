@@ -1,0 +1,219 @@
+"""What the resumable ground-tool pipelines (evaluate, demo) share: the two failure kinds, exit-code advice,
+free ports, and one lockstep SITL flight run as two processes (`overfomo sitl` + `overfomo fly`).
+
+Failure kinds: `UserError` (mission.errors) is bad input, found before any work; `StageError` is a stage
+that ran and failed (a flight that crashed, a simulator that never became ready), with advice. A pipeline
+records a StageError against its flight and carries on with the others; the command exits 1 at the end.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+log = logging.getLogger(__name__)
+
+READY_LINE = "sitl ready"
+
+
+class StageError(Exception):
+    """A stage that ran and failed. `advice` says what to try."""
+
+    def __init__(self, stage: str, message: str, advice: str = ""):
+        super().__init__(f"{stage}: {message}" + (f" ({advice})" if advice else ""))
+        self.stage = stage
+        self.message = message
+        self.advice = advice
+
+
+def advice_for_exit(code: int | None) -> str:
+    """Turn a child's exit status into advice, as OpenDroneMap does for its stages."""
+    if code is None:
+        return "it did not exit in time; raise --flight-timeout or check the logs"
+    if code in (137, -signal.SIGKILL):
+        return "killed, most likely out of memory: run fewer flights at once (--jobs 1)"
+    if code in (143, -signal.SIGTERM):
+        return "terminated from outside"
+    if code == 130 or code == -signal.SIGINT:
+        return "interrupted"
+    if code == 2:
+        return "it refused its input; its log has the one-line reason"
+    if code == 1:
+        return "an internal error; rerun that command with --debug for the traceback"
+    return f"exit status {code}"
+
+
+class PortAllocator:
+    """Free loopback ports, never the same one twice in this process (parallel flights)."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._given: set[int] = set()
+
+    def take(self, kind: int) -> int:
+        with self._lock:
+            for _ in range(100):
+                with socket.socket(socket.AF_INET, kind) as sock:
+                    sock.bind(("127.0.0.1", 0))
+                    port = sock.getsockname()[1]
+                if port not in self._given:
+                    self._given.add(port)
+                    return port
+        raise StageError("ports", "no free port found")
+
+    def udp(self) -> int:
+        return self.take(socket.SOCK_DGRAM)
+
+    def tcp(self) -> int:
+        return self.take(socket.SOCK_STREAM)
+
+
+def overfomo_command(*args: str) -> list[str]:
+    """The command line that runs `overfomo ARGS` with this interpreter (works without the entry point)."""
+    return [sys.executable, "-m", "overfomo", *args]
+
+
+def _stop_group(proc: subprocess.Popen, *, grace_s: float = 5.0) -> None:
+    """Stop a child we started, and its children: SIGINT, then SIGTERM, then SIGKILL."""
+    if proc.poll() is not None:
+        return
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(proc.pid, sig)
+        except ProcessLookupError:
+            return
+        try:
+            proc.wait(timeout=grace_s)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+
+
+@dataclass(kw_only=True)
+class SitlFlight:
+    """One lockstep simulated flight: the bridge and the companion over loopback, own ports."""
+
+    field_dir: Path
+    log_dir: Path  # written through LOG.partial, renamed when the flight ended well
+    work_dir: Path  # where sitl.log and fly.log go
+    law: str  # overfomo | constant
+    nominal: float
+    q: float
+    mission: Path | None = None  # None: the companion plans the field itself
+    law_config: Path | None = None
+    model: Path | None = None
+    blur: bool = True
+    extra_sitl_args: list[str] = field(default_factory=list)
+    ready_timeout_s: float = 90.0
+    flight_timeout_s: float = 1800.0
+
+    def commands(self, mavlink_port: int, camera_port: int, partial: Path) -> tuple[list[str], list[str]]:
+        sitl = overfomo_command("sitl", "--field", str(self.field_dir), "--lockstep",
+                                "--mavlink", f"udpout://127.0.0.1:{mavlink_port}",
+                                "--camera", f"tcp://127.0.0.1:{camera_port}", "--exit-on-landed",
+                                *([] if self.blur else ["--no-blur"]), *self.extra_sitl_args)
+        fly = overfomo_command("fly", "--connect", f"udpin://0.0.0.0:{mavlink_port}",
+                               "--camera", f"tcp://127.0.0.1:{camera_port}",
+                               *(["--mission", str(self.mission)] if self.mission else ["--field", str(self.field_dir)]),
+                               "--law", self.law, "--nominal", f"{self.nominal:g}", "--q", f"{self.q:g}",
+                               "--log", str(partial), "--auto-start", "--no-progress")
+        if self.law_config is not None:
+            fly += ["--law-config", str(self.law_config)]
+        if self.model is not None:
+            fly += ["--model", str(self.model)]
+        return sitl, fly
+
+    def run(self, ports: PortAllocator, *, stop: threading.Event | None = None,
+            on_frames: Callable[[int], None] | None = None) -> Path:
+        """Fly; returns the log folder. Raises StageError on any failure (both processes are stopped)."""
+        stop = stop or threading.Event()
+        self.work_dir.mkdir(parents=True, exist_ok=True)
+        partial = self.log_dir.with_name(self.log_dir.name + ".partial")
+        shutil.rmtree(partial, ignore_errors=True)  # a previous, interrupted try of this flight
+        sitl_cmd, fly_cmd = self.commands(ports.udp(), ports.tcp(), partial)
+        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        sitl_log, fly_log = self.work_dir / "sitl.log", self.work_dir / "fly.log"
+        with open(sitl_log, "w") as sitl_out, open(fly_log, "w") as fly_out:
+            sitl_out.write(" ".join(sitl_cmd) + "\n")
+            sitl_out.flush()
+            sitl = subprocess.Popen(sitl_cmd, stdout=sitl_out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                    env=env, start_new_session=True)
+            fly = None
+            try:
+                self._wait_ready(sitl, sitl_log, stop)
+                fly_out.write(" ".join(fly_cmd) + "\n")
+                fly_out.flush()
+                fly = subprocess.Popen(fly_cmd, stdout=fly_out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                       env=env, start_new_session=True)
+                code = self._wait_flight(fly, sitl, partial, stop, on_frames)
+                if code != 0:
+                    raise StageError("fly", f"the companion exited with {code}: {_tail(fly_log)}",
+                                     advice_for_exit(code) + f"; see {fly_log}")
+                try:  # the bridge exits by itself once landed
+                    sitl.wait(timeout=30)
+                except subprocess.TimeoutExpired:
+                    pass
+            finally:
+                if fly is not None:
+                    _stop_group(fly)
+                _stop_group(sitl)
+        if not (partial / "frames.jsonl").exists():
+            raise StageError("fly", f"the companion wrote no flight log ({_tail(fly_log)})", f"see {fly_log}")
+        shutil.rmtree(self.log_dir, ignore_errors=True)
+        os.replace(partial, self.log_dir)
+        return self.log_dir
+
+    def _wait_ready(self, sitl: subprocess.Popen, sitl_log: Path, stop: threading.Event) -> None:
+        deadline = time.monotonic() + self.ready_timeout_s
+        while time.monotonic() < deadline:
+            if stop.is_set():
+                raise KeyboardInterrupt
+            if READY_LINE in sitl_log.read_text(errors="replace"):
+                return
+            if sitl.poll() is not None:
+                raise StageError("sitl", f"the simulator exited with {sitl.returncode}: {_tail(sitl_log)}",
+                                 advice_for_exit(sitl.returncode) + f"; see {sitl_log}")
+            time.sleep(0.1)
+        raise StageError("sitl", f"the simulator was not ready after {self.ready_timeout_s:.0f} s",
+                         f"see {sitl_log}")
+
+    def _wait_flight(self, fly, sitl, partial: Path, stop: threading.Event, on_frames) -> int | None:
+        deadline = time.monotonic() + self.flight_timeout_s
+        frames_file = partial / "frames.jsonl"
+        while time.monotonic() < deadline:
+            if stop.is_set():
+                raise KeyboardInterrupt
+            code = fly.poll()
+            if on_frames is not None and frames_file.exists():
+                with open(frames_file, "rb") as fh:
+                    on_frames(sum(1 for _ in fh))
+            if code is not None:
+                return code
+            if sitl.poll() is not None and fly.poll() is None:
+                # The bridge is gone before the companion finished: give the companion a moment to notice.
+                try:
+                    return fly.wait(timeout=20)
+                except subprocess.TimeoutExpired:
+                    raise StageError("sitl", f"the simulator exited with {sitl.returncode} mid-flight",
+                                     advice_for_exit(sitl.returncode)) from None
+            time.sleep(0.25)
+        raise StageError("fly", f"the flight took longer than {self.flight_timeout_s:.0f} s",
+                         advice_for_exit(None))
+
+
+def _tail(path: Path, lines: int = 1) -> str:
+    try:
+        text = [line for line in path.read_text(errors="replace").splitlines() if line.strip()]
+    except OSError:
+        return "(no output)"
+    return " | ".join(text[-lines:]) if text else "(no output)"

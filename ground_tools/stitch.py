@@ -1,0 +1,364 @@
+"""Stitch a flight log's frames into a georeferenced orthomosaic.
+
+Each frame is placed from its geotag alone (nadir camera, no bundle adjustment): its centre at the geotag,
+rotated by the heading, scaled by the altitude. Where frames overlap, every mosaic pixel takes the frame
+whose centre is nearest on the ground (a Voronoi partition of the frame centres, clipped to each frame's
+footprint), the usual choice for nadir surveys because a frame's centre is its least distorted part.
+
+Frame geometry (the camera emulator renders the same way): the image's top row is ahead of the vehicle,
+its columns run to the vehicle's right. With heading psi (clockwise from north) the forward axis on the
+ground is (sin psi, cos psi) east/north and the right axis (cos psi, -sin psi). Pixel centres sit at integer
+(x = column, y = row) coordinates, OpenCV's convention; the mosaic's GeoTIFF uses GDAL's (corners).
+
+Memory is bounded by the canvas: frames stream in one at a time, and the canvas keeps an RGB buffer and a
+per-pixel distance to the nearest frame centre so far.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from pyproj import CRS
+
+from mission.camera import CameraModel
+from mission.errors import UserError
+from mission.geodesy import WGS84, raster_crs_for, transformer
+
+log = logging.getLogger(__name__)
+
+MAX_CANVAS_PIXELS = 600_000_000  # 24 km^2 at 2 cm: beyond this a geotag is almost surely wrong
+MIN_ALTITUDE_FRACTION = 0.5  # frames below half the survey altitude (take-off, landing) are left out
+
+
+@dataclass(frozen=True, kw_only=True)
+class FramePose:
+    """Where a frame lies on the ground: its centre (metres in the mosaic CRS), heading (degrees clockwise
+    from true north), and ground pixel size. `east_axis` / `north_axis` are the CRS vectors of one true
+    metre east / north at the centre: a projected grid's north is not true north away from its central
+    meridian (UTM: up to ~3 deg of grid convergence), and its metres are scaled slightly."""
+
+    east: float
+    north: float
+    yaw_deg: float
+    gsd_m: float
+    east_axis: tuple[float, float] = (1.0, 0.0)
+    north_axis: tuple[float, float] = (0.0, 1.0)
+
+
+def frame_to_ground(pose: FramePose, width: int, height: int) -> np.ndarray:
+    """3 x 3 affine taking frame pixel centres (x = column, y = row, 1) to ground (east, north, 1)."""
+    psi = math.radians(pose.yaw_deg)
+    axes = np.array([pose.east_axis, pose.north_axis]).T  # true (east, north) metres -> CRS metres
+    fwd = axes @ np.array([math.sin(psi), math.cos(psi)])
+    right = axes @ np.array([math.cos(psi), -math.sin(psi)])
+    cx, cy = (width - 1) / 2.0, (height - 1) / 2.0
+    g = pose.gsd_m
+    # ground = centre + (x - cx) g right + (cy - y) g fwd
+    col_x = g * right
+    col_y = -g * fwd
+    offset = np.array([pose.east, pose.north]) - cx * col_x - cy * col_y
+    return np.array([[col_x[0], col_y[0], offset[0]], [col_x[1], col_y[1], offset[1]], [0.0, 0.0, 1.0]])
+
+
+def footprint_corners(pose: FramePose, width: int, height: int) -> np.ndarray:
+    """The four outer corners of a frame on the ground, 4 x 2 (east, north)."""
+    corners = np.array([[-0.5, -0.5, 1], [width - 0.5, -0.5, 1], [width - 0.5, height - 0.5, 1],
+                        [-0.5, height - 0.5, 1]], dtype=np.float64)
+    return (frame_to_ground(pose, width, height) @ corners.T).T[:, :2]
+
+
+@dataclass(frozen=True, kw_only=True)
+class MosaicGrid:
+    """A north-up raster grid: upper-left corner (west, north), square pixels of gsd_m metres."""
+
+    crs: CRS
+    west: float
+    north: float
+    gsd_m: float
+    width: int
+    height: int
+
+    @property
+    def transform(self):
+        from rasterio.transform import Affine
+
+        return Affine(self.gsd_m, 0.0, self.west, 0.0, -self.gsd_m, self.north)
+
+    @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(west, south, east, north) in metres."""
+        return (self.west, self.north - self.height * self.gsd_m, self.west + self.width * self.gsd_m, self.north)
+
+    def ground_to_pixel(self) -> np.ndarray:
+        """3 x 3 affine taking (east, north, 1) to pixel centre coordinates (x, y, 1), OpenCV's convention."""
+        g = self.gsd_m
+        return np.array([[1 / g, 0.0, -self.west / g - 0.5], [0.0, -1 / g, self.north / g - 0.5], [0, 0, 1.0]])
+
+    @classmethod
+    def covering(cls, west: float, south: float, east: float, north: float, *, gsd_m: float, crs: CRS) -> MosaicGrid:
+        """The smallest grid snapped to multiples of gsd_m (so mosaics of one field share pixel edges)."""
+        if not (gsd_m > 0 and east > west and north > south):
+            raise ValueError(f"empty extent ({west}, {south}, {east}, {north}) or bad GSD {gsd_m}")
+        x0 = math.floor(west / gsd_m) * gsd_m
+        y0 = math.ceil(north / gsd_m) * gsd_m
+        width = int(math.ceil((east - x0) / gsd_m - 1e-9))
+        height = int(math.ceil((y0 - south) / gsd_m - 1e-9))
+        if width * height > MAX_CANVAS_PIXELS:
+            raise UserError(
+                f"the frames span {east - west:.0f} m x {north - south:.0f} m ({width} x {height} px at "
+                f"{gsd_m * 100:.2f} cm): too large for one mosaic; is a frame's geotag wrong?"
+            )
+        return cls(crs=crs, west=x0, north=y0, gsd_m=gsd_m, width=width, height=height)
+
+
+class MosaicCanvas:
+    """The mosaic being built: RGB plus the ground distance from each pixel to its frame's centre."""
+
+    def __init__(self, grid: MosaicGrid, *, black_is_nodata: bool = True):
+        self.grid = grid
+        self.black_is_nodata = black_is_nodata
+        self.rgb = np.zeros((grid.height, grid.width, 3), dtype=np.uint8)
+        self.best_distance_sq = np.full((grid.height, grid.width), np.inf, dtype=np.float32)
+        self._ground_to_pixel = grid.ground_to_pixel()
+
+    @property
+    def covered(self) -> np.ndarray:
+        return np.isfinite(self.best_distance_sq)
+
+    def add(self, image: np.ndarray, pose: FramePose) -> int:
+        """Blend one frame in; returns how many mosaic pixels it now owns."""
+        import cv2
+
+        height, width = image.shape[:2]
+        to_canvas = self._ground_to_pixel @ frame_to_ground(pose, width, height)
+        corners = np.array([[-0.5, -0.5, 1], [width - 0.5, -0.5, 1], [width - 0.5, height - 0.5, 1],
+                            [-0.5, height - 0.5, 1]]).T
+        xy = (to_canvas @ corners)[:2]
+        x0 = max(0, int(math.floor(xy[0].min())))
+        y0 = max(0, int(math.floor(xy[1].min())))
+        x1 = min(self.grid.width, int(math.ceil(xy[0].max())) + 1)
+        y1 = min(self.grid.height, int(math.ceil(xy[1].max())) + 1)
+        if x1 <= x0 or y1 <= y0:
+            return 0
+        to_window = np.array([[1, 0, -x0], [0, 1, -y0], [0, 0, 1.0]]) @ to_canvas
+        size = (x1 - x0, y1 - y0)
+        # Cubic: the mosaic has the frames' GSD, so this is a sub-pixel shift and turn, which cubic keeps sharp.
+        warped = cv2.warpAffine(image, to_window[:2], size, flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REPLICATE)
+        # Where each window pixel falls in the frame, to clip to the footprint and measure the distance.
+        inv = np.linalg.inv(to_window)
+        xs = np.arange(size[0], dtype=np.float32)[None, :]
+        ys = np.arange(size[1], dtype=np.float32)[:, None]
+        u = inv[0, 0] * xs + inv[0, 1] * ys + np.float32(inv[0, 2] - (width - 1) / 2.0)
+        v = inv[1, 0] * xs + inv[1, 1] * ys + np.float32(inv[1, 2] - (height - 1) / 2.0)
+        inside = (np.abs(u) <= width / 2.0) & (np.abs(v) <= height / 2.0)
+        dist_sq = (u * u + v * v) * np.float32(pose.gsd_m**2)
+        best = self.best_distance_sq[y0:y1, x0:x1]
+        take = inside & (dist_sq < best)
+        if self.black_is_nodata:  # the camera emulator's "outside the orthomosaic"
+            take &= warped.any(axis=-1)
+        best[take] = dist_sq[take]
+        self.rgb[y0:y1, x0:x1][take] = warped[take]
+        return int(np.count_nonzero(take))
+
+
+@dataclass(kw_only=True)
+class StitchResult:
+    canvas: MosaicCanvas
+    frames_used: int
+    frames_total: int
+    problems: list[str] = field(default_factory=list)
+
+    @property
+    def grid(self) -> MosaicGrid:
+        return self.canvas.grid
+
+
+_GEOD = None
+
+
+def true_axes(lat: float, lon: float, to_crs) -> tuple[tuple[float, float], tuple[float, float]]:
+    """CRS vectors of one true metre east and one true metre north at (lat, lon)."""
+    global _GEOD  # a stateless, immutable helper cached for speed, not configuration
+    if _GEOD is None:
+        from pyproj import Geod
+
+        _GEOD = Geod(ellps="WGS84")
+    lon_e, lat_e, _ = _GEOD.fwd(lon, lat, 90.0, 1.0)
+    lon_n, lat_n, _ = _GEOD.fwd(lon, lat, 0.0, 1.0)
+    xs, ys = to_crs.transform([lon, lon_e, lon_n], [lat, lat_e, lat_n])
+    return (xs[1] - xs[0], ys[1] - ys[0]), (xs[2] - xs[0], ys[2] - ys[0])
+
+
+def pose_of(record: dict, camera: CameraModel, to_crs) -> FramePose | None:
+    """A frame's ground pose from its log record, or None when its geotag is incomplete."""
+    try:
+        lat, lon, yaw = float(record["lat"]), float(record["lon"]), float(record.get("yaw") or 0.0)
+    except (KeyError, TypeError, ValueError):
+        return None
+    if not (math.isfinite(lat) and math.isfinite(lon) and math.isfinite(yaw)):
+        return None
+    if not (-90 <= lat <= 90 and -180 <= lon <= 180):
+        return None
+    alt = record.get("alt")
+    altitude = float(alt) if isinstance(alt, int | float) and math.isfinite(alt) else camera.altitude_m
+    east, north = to_crs.transform(lon, lat)
+    east_axis, north_axis = true_axes(lat, lon, to_crs)
+    return FramePose(east=east, north=north, yaw_deg=yaw, gsd_m=camera.gsd_m * altitude / camera.altitude_m,
+                     east_axis=east_axis, north_axis=north_axis)
+
+
+def _has_geotag(record: dict) -> bool:
+    try:
+        lat, lon = float(record["lat"]), float(record["lon"])
+    except (KeyError, TypeError, ValueError):
+        return False
+    return math.isfinite(lat) and math.isfinite(lon) and -90 <= lat <= 90 and -180 <= lon <= 180
+
+
+def camera_of_log(metadata: dict) -> CameraModel:
+    camera = metadata.get("camera")
+    return CameraModel.from_dict(camera) if isinstance(camera, dict) else CameraModel()
+
+
+def plan_grid(poses: Iterable[tuple[FramePose, int, int]], *, gsd_m: float, crs: CRS) -> MosaicGrid:
+    """The grid that covers every frame's footprint."""
+    corners = [footprint_corners(pose, w, h) for pose, w, h in poses]
+    if not corners:
+        raise UserError("no frame has a usable geotag; nothing to stitch")
+    allc = np.concatenate(corners)
+    return MosaicGrid.covering(allc[:, 0].min(), allc[:, 1].min(), allc[:, 0].max(), allc[:, 1].max(),
+                               gsd_m=gsd_m, crs=crs)
+
+
+def stitch_log(
+    folder: str | Path,
+    *,
+    grid: MosaicGrid | None = None,
+    camera: CameraModel | None = None,
+    min_altitude_fraction: float = MIN_ALTITUDE_FRACTION,
+    progress: bool = False,
+) -> StitchResult:
+    """Stitch a flight log folder. Frames with a missing image or geotag, or taken below
+    `min_altitude_fraction` of the survey altitude, are left out and listed in `problems`."""
+    from tqdm import tqdm
+
+    from companion.flight_log import read_flight_log
+
+    flight = read_flight_log(folder)
+    problems = list(flight.problems)
+    camera = camera or camera_of_log(flight.metadata)
+    records = [r for r in flight.frames if r.get("image")]
+    if not records:
+        raise UserError(f"{folder} holds no frames with images; was the camera stream connected?")
+    first = next((r for r in records if _has_geotag(r)), None)
+    if first is None:
+        raise UserError(f"no frame in {folder} has a geotag (lat, lon); nothing to stitch")
+    crs = grid.crs if grid is not None else raster_crs_for(float(first["lat"]), float(first["lon"]))
+    to_crs = transformer(WGS84, crs)
+    usable: list[tuple[dict, FramePose]] = []
+    no_geotag = low = 0
+    for record in records:
+        pose = pose_of(record, camera, to_crs)
+        if pose is None:
+            no_geotag += 1
+        elif pose.gsd_m < min_altitude_fraction * camera.gsd_m:
+            low += 1
+        else:
+            usable.append((record, pose))
+    if no_geotag:
+        problems.append(f"{no_geotag} frame(s) without a geotag; left them out")
+    if low:
+        problems.append(f"{low} frame(s) below {min_altitude_fraction:.0%} of the survey altitude "
+                        f"(take-off, landing); left them out")
+    if not usable:
+        raise UserError(f"no frame in {folder} was taken at survey altitude; nothing to stitch")
+    if grid is None:
+        grid = plan_grid(((p, camera.width_px, camera.height_px) for _, p in usable), gsd_m=camera.gsd_m, crs=crs)
+    canvas = MosaicCanvas(grid)
+    used = unreadable = 0
+    for record, pose in tqdm(usable, desc="stitch", unit="frame", disable=not progress, leave=False):
+        image = flight.load_image(record)
+        if image is None:
+            path = flight.image_path(record)
+            unreadable += bool(path is not None and path.is_file())  # missing files: read_flight_log said so
+            continue
+        canvas.add(image, pose)
+        used += 1
+    if unreadable:
+        problems.append(f"{unreadable} frame image(s) unreadable (damaged files?); left them out")
+    if used == 0:
+        raise UserError(f"none of the {len(records)} frame images in {folder} could be read")
+    for problem in problems:
+        log.warning("%s: %s", folder, problem)
+    return StitchResult(canvas=canvas, frames_used=used, frames_total=len(flight.frames), problems=problems)
+
+
+def _rasterio_crs(crs: CRS):
+    from rasterio.crs import CRS as RioCRS
+
+    return RioCRS.from_wkt(crs.to_wkt())
+
+
+def write_mosaic(path: str | Path, rgb: np.ndarray, covered: np.ndarray, grid: MosaicGrid, *,
+                 tags: dict | None = None) -> Path:
+    """Write an RGB GeoTIFF with an internal mask (uncovered = nodata), atomically."""
+    import rasterio
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.stem}.partial.tif")
+    profile = {
+        "driver": "GTiff", "width": grid.width, "height": grid.height, "count": 3, "dtype": "uint8",
+        "crs": _rasterio_crs(grid.crs), "transform": grid.transform, "photometric": "RGB",
+        "compress": "deflate", "tiled": True, "blockxsize": 256, "blockysize": 256,
+    }
+    try:
+        with rasterio.Env(GDAL_TIFF_INTERNAL_MASK=True):
+            with rasterio.open(tmp, "w", **profile) as dst:
+                dst.write(np.moveaxis(rgb, -1, 0))
+                dst.write_mask(np.where(covered, 255, 0).astype(np.uint8))
+                if tags:
+                    dst.update_tags(**{k: str(v) for k, v in tags.items()})
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
+
+
+@dataclass(kw_only=True)
+class Mosaic:
+    rgb: np.ndarray
+    covered: np.ndarray
+    grid: MosaicGrid
+    tags: dict
+
+
+def read_mosaic(path: str | Path) -> Mosaic:
+    """Read a mosaic GeoTIFF: RGB, the covered mask (from its mask or nodata), and its grid."""
+    import rasterio
+    from rasterio.errors import RasterioIOError
+
+    path = Path(path)
+    try:
+        with rasterio.open(path) as src:
+            if src.count < 3:
+                raise UserError(f"{path} has {src.count} band(s); a mosaic is an RGB GeoTIFF")
+            if src.crs is None:
+                raise UserError(f"{path} has no coordinate reference system; it is not a georeferenced mosaic")
+            t = src.transform
+            if abs(t.b) > 1e-12 or abs(t.d) > 1e-12 or abs(abs(t.a) - abs(t.e)) > 1e-9 * abs(t.a):
+                raise UserError(f"{path} is not a north-up raster with square pixels")
+            rgb = np.moveaxis(src.read([1, 2, 3]), 0, -1)
+            covered = src.dataset_mask() > 0
+            grid = MosaicGrid(crs=CRS.from_wkt(src.crs.to_wkt()), west=t.c, north=t.f, gsd_m=t.a,
+                              width=src.width, height=src.height)
+            tags = src.tags()
+    except RasterioIOError as exc:
+        raise UserError(f"cannot read mosaic {path}: {exc}") from None
+    return Mosaic(rgb=rgb, covered=covered, grid=grid, tags=tags)

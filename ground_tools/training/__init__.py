@@ -1,0 +1,6 @@
+"""Training and export of the onboard crop/weed segmentation model (needs the `train` extra: torch, smp).
+
+`model` builds architectures by name, `data` reads field folders (ours and WeedMap's), `augment` holds the
+paper's augmentation recipe plus motion blur, `train` is the resumable loop, `export` writes ONNX plus the
+metadata the onboard `companion.perception.Segmenter` reads.
+"""

@@ -1,0 +1,341 @@
+"""The training loop: random augmented crops from labelled rasters, Adam, validation IoU per class each
+epoch, a checkpoint every epoch, and resume after an interruption.
+
+Validation never sees training pixels: with `val_data` it is those fields; otherwise the last
+`val_fraction` of each large raster's rows (a strip the training crops never reach), or every k-th tile of a
+tiled dataset.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ground_tools.training.augment import AugmentConfig, sample_crop
+from ground_tools.training.data import LabelledRaster, load_sources
+from ground_tools.training.export import base_metadata, export_model_files
+from ground_tools.training.model import CLASS_NAMES, DEFAULT_ARCHITECTURE, NUM_CLASSES, build_model
+from mission.errors import UserError
+
+logger = logging.getLogger(__name__)
+
+CHECKPOINT_LAST = "last.pt"
+CHECKPOINT_BEST = "best.pt"
+HISTORY_FILE = "history.jsonl"
+
+
+@dataclass(frozen=True, kw_only=True)
+class TrainConfig:
+    data: tuple[Path, ...]
+    out: Path
+    architecture: str = DEFAULT_ARCHITECTURE
+    epochs: int = 20
+    steps_per_epoch: int = 100
+    batch_size: int = 16
+    learning_rate: float = 1e-3
+    lr_schedule: str = "constant"  # "constant" (the paper) or "cosine" (decays to 5 % over all epochs)
+    seed: int = 0
+    exclude_fields: tuple[str, ...] = ()
+    val_data: tuple[Path, ...] = ()
+    val_fraction: float = 0.15
+    val_tiles: int = 48
+    augment: AugmentConfig = field(default_factory=AugmentConfig)
+    precision: str = "bf16"  # "bf16" autocast (AMX on recent Xeons, 3x faster here) or "fp32"
+    threads: int = 2
+    resume: bool = False
+    export_name: str = "model.onnx"
+    command: str = ""  # the command line, recorded in the exported metadata
+
+    def __post_init__(self) -> None:
+        if self.epochs < 1 or self.steps_per_epoch < 1 or self.batch_size < 1:
+            raise UserError("--epochs, --steps-per-epoch and --batch-size must be at least 1")
+        if self.augment.crop_px % 32:
+            raise UserError(f"--crop {self.augment.crop_px} is not divisible by 32; use e.g. 256")
+        if not 0 < self.val_fraction < 0.5:
+            raise UserError(f"--val-fraction must be in (0, 0.5), got {self.val_fraction}")
+        if self.lr_schedule not in ("constant", "cosine"):
+            raise UserError(f"unknown --lr-schedule {self.lr_schedule!r}; choose constant or cosine")
+        if self.precision not in ("bf16", "fp32"):
+            raise UserError(f"unknown --precision {self.precision!r}; choose bf16 or fp32")
+
+
+@dataclass(frozen=True, kw_only=True)
+class TrainRegion:
+    """Where training crops come from: views of a raster's training rows (crops reflect at their edges, so
+    they never reach the held-out rows) and the weed pixels to centre some crops on."""
+
+    field: str
+    image: np.ndarray
+    labels: np.ndarray
+    focus_points: np.ndarray  # weed pixels (row, col), subsampled
+
+    @property
+    def weight(self) -> float:
+        return float(self.labels.size)
+
+
+def make_region(raster: LabelledRaster, row_range: tuple[int, int], *, max_points: int = 20000) -> TrainRegion:
+    image, labels = raster.image[row_range[0]:row_range[1]], raster.labels[row_range[0]:row_range[1]]
+    points = np.argwhere(labels == 2)
+    if len(points) > max_points:
+        points = points[np.linspace(0, len(points) - 1, max_points).astype(int)]
+    return TrainRegion(field=raster.field, image=image, labels=labels, focus_points=points)
+
+
+@dataclass(frozen=True, kw_only=True)
+class Split:
+    train: list[TrainRegion]
+    val: list[tuple[np.ndarray, np.ndarray]]  # fixed (image, labels) tiles
+
+
+def grid_tiles(image: np.ndarray, labels: np.ndarray, tile_px: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Non-overlapping tile_px squares covering the raster (the last row/column of tiles may overlap)."""
+    height, width = labels.shape
+    if height < tile_px or width < tile_px:
+        return []
+    ys = sorted({*range(0, height - tile_px + 1, tile_px), height - tile_px})
+    xs = sorted({*range(0, width - tile_px + 1, tile_px), width - tile_px})
+    return [(image[y:y + tile_px, x:x + tile_px], labels[y:y + tile_px, x:x + tile_px]) for y in ys for x in xs]
+
+
+def split_rasters(
+    rasters: list[LabelledRaster], *, val_rasters: list[LabelledRaster] | None, val_fraction: float,
+    tile_px: int, max_val_tiles: int, augment: AugmentConfig,
+) -> Split:
+    train: list[TrainRegion] = []
+    val: list[tuple[np.ndarray, np.ndarray]] = []
+    if val_rasters:
+        train = [make_region(r, (0, r.labels.shape[0])) for r in rasters]
+        for r in val_rasters:
+            val.extend(grid_tiles(r.image, r.labels, tile_px))
+    else:
+        every = max(2, round(1.0 / val_fraction))
+        for index, r in enumerate(rasters):
+            height = r.labels.shape[0]
+            strip = max(tile_px, int(round(height * val_fraction)))
+            if height >= strip + tile_px:  # a field raster: hold out its last rows
+                split_row = height - strip
+                train.append(make_region(r, (0, split_row)))
+                val.extend(grid_tiles(r.image[split_row:], r.labels[split_row:], tile_px))
+            elif index % every == every - 1:  # small tiles: hold out every k-th
+                val.extend(grid_tiles(r.image, r.labels, tile_px))
+            else:
+                train.append(make_region(r, (0, height)))
+    if not train:
+        raise UserError("no training data left after holding out the validation part; add more data")
+    if not val:
+        raise UserError(
+            f"no validation tile of {tile_px} px could be cut from the data; pass --val-data or use larger rasters"
+        )
+    if len(val) > max_val_tiles:  # spread the kept tiles evenly over all fields
+        keep = np.linspace(0, len(val) - 1, max_val_tiles).round().astype(int)
+        val = [val[i] for i in keep]
+    return Split(train=train, val=val)
+
+
+def sample_batch(
+    regions: list[TrainRegion], rng: np.random.Generator, batch_size: int, augment: AugmentConfig
+) -> tuple[np.ndarray, np.ndarray]:
+    weights = np.array([r.weight for r in regions])
+    picks = rng.choice(len(regions), size=batch_size, p=weights / weights.sum())
+    images, labels = [], []
+    for pick in picks:
+        region = regions[pick]
+        image, label = sample_crop(region.image, region.labels, rng, augment, focus_points=region.focus_points)
+        images.append(image)
+        labels.append(label)
+    return np.stack(images), np.stack(labels)
+
+
+def to_input_tensor(images: np.ndarray):
+    """uint8 N x H x W x 3 RGB to the normalised float N x 3 x H x W tensor the model takes."""
+    import torch
+
+    meta = base_metadata(DEFAULT_ARCHITECTURE)["input"]
+    x = torch.from_numpy(np.ascontiguousarray(images)).permute(0, 3, 1, 2).float() * meta["scale"]
+    mean = torch.tensor(meta["mean"]).view(1, 3, 1, 1)
+    std = torch.tensor(meta["std"]).view(1, 3, 1, 1)
+    return ((x - mean) / std).contiguous(memory_format=torch.channels_last)
+
+
+def confusion_counts(pred: np.ndarray, truth: np.ndarray, classes: int = NUM_CLASSES) -> np.ndarray:
+    """classes x classes confusion matrix (rows truth, columns prediction)."""
+    index = truth.astype(np.int64).ravel() * classes + pred.astype(np.int64).ravel()
+    return np.bincount(index, minlength=classes * classes).reshape(classes, classes)
+
+
+def iou_from_confusion(confusion: np.ndarray) -> list[float]:
+    tp = np.diag(confusion).astype(float)
+    union = confusion.sum(0) + confusion.sum(1) - tp
+    return [float(t / u) if u > 0 else float("nan") for t, u in zip(tp, union, strict=True)]
+
+
+def evaluate(model, tiles: list[tuple[np.ndarray, np.ndarray]], *, precision: str, batch_size: int = 8) -> dict:
+    import torch
+
+    model.eval()
+    confusion = np.zeros((NUM_CLASSES, NUM_CLASSES), dtype=np.int64)
+    with torch.no_grad(), torch.autocast("cpu", dtype=torch.bfloat16, enabled=precision == "bf16"):
+        for start in range(0, len(tiles), batch_size):
+            chunk = tiles[start:start + batch_size]
+            logits = model(to_input_tensor(np.stack([t[0] for t in chunk])))
+            pred = logits.float().argmax(1).numpy()
+            confusion += confusion_counts(pred, np.stack([t[1] for t in chunk]))
+    model.train()
+    iou = iou_from_confusion(confusion)
+    return {f"iou_{name}": value for name, value in zip(CLASS_NAMES, iou, strict=True)}
+
+
+def learning_rate_at(config: TrainConfig, step: int, total_steps: int) -> float:
+    if config.lr_schedule == "constant":
+        return config.learning_rate
+    floor = 0.05 * config.learning_rate
+    return floor + 0.5 * (config.learning_rate - floor) * (1.0 + math.cos(math.pi * min(1.0, step / total_steps)))
+
+
+def _save_atomic(obj, path: Path) -> None:
+    import torch
+
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save(obj, tmp)
+    os.replace(tmp, path)
+
+
+def _config_record(config: TrainConfig) -> dict:
+    record = asdict(config)
+    record["data"] = [str(p) for p in config.data]
+    record["val_data"] = [str(p) for p in config.val_data]
+    record["out"] = str(config.out)
+    return record
+
+
+def _score(metrics: dict) -> float:
+    return float(np.nanmean([metrics["iou_crop"], metrics["iou_weed"]]))
+
+
+def train(config: TrainConfig, *, progress: bool = True) -> dict:
+    """Train (or resume) and export the best checkpoint; returns the final summary."""
+    import torch
+    from tqdm import tqdm
+
+    torch.set_num_threads(config.threads)
+    torch.manual_seed(config.seed)
+    rasters = load_sources(list(config.data), exclude_fields=config.exclude_fields)
+    val_rasters = load_sources(list(config.val_data)) if config.val_data else None
+    split = split_rasters(
+        rasters, val_rasters=val_rasters, val_fraction=config.val_fraction, tile_px=config.augment.crop_px,
+        max_val_tiles=config.val_tiles, augment=config.augment,
+    )
+    fields = sorted({r.field for r in rasters})
+    logger.info("training on %d field(s) (%s), %d validation tiles", len(fields), ", ".join(fields), len(split.val))
+
+    out = Path(config.out)
+    out.mkdir(parents=True, exist_ok=True)
+    model = build_model(config.architecture).to(memory_format=torch.channels_last)
+    optimizer = torch.optim.Adam(model.parameters(), lr=config.learning_rate)
+    start_epoch, best_score, history = 0, -1.0, []
+    last_path = out / CHECKPOINT_LAST
+    if config.resume:
+        if not last_path.exists():
+            raise UserError(f"--resume: no checkpoint {last_path}; start without --resume")
+        checkpoint = torch.load(last_path, map_location="cpu", weights_only=False)
+        if checkpoint["architecture"] != config.architecture:
+            raise UserError(
+                f"--resume: {last_path} holds a {checkpoint['architecture']} model, not {config.architecture}"
+            )
+        model.load_state_dict(checkpoint["model"])
+        optimizer.load_state_dict(checkpoint["optimizer"])
+        start_epoch, best_score, history = checkpoint["epoch"] + 1, checkpoint["best_score"], checkpoint["history"]
+        logger.info("resumed from %s after epoch %d", last_path, start_epoch)
+    elif last_path.exists():
+        raise UserError(f"{out} already holds a training run ({last_path}); pass --resume or choose another --out")
+
+    import segmentation_models_pytorch as smp
+
+    dice = smp.losses.DiceLoss(mode="multiclass")
+    total_steps = config.epochs * config.steps_per_epoch
+    model.train()
+    for epoch in range(start_epoch, config.epochs):
+        rng = np.random.default_rng([config.seed, epoch])  # per-epoch stream: a resumed run draws the same crops
+        started, losses = time.monotonic(), []
+        bar = tqdm(range(config.steps_per_epoch), desc=f"epoch {epoch + 1}/{config.epochs}", disable=not progress,
+                   leave=False)
+        for step in bar:
+            lr = learning_rate_at(config, epoch * config.steps_per_epoch + step, total_steps)
+            for group in optimizer.param_groups:
+                group["lr"] = lr
+            images, labels = sample_batch(split.train, rng, config.batch_size, config.augment)
+            x, y = to_input_tensor(images), torch.from_numpy(labels.astype(np.int64))
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=config.precision == "bf16"):
+                logits = model(x)
+            logits = logits.float()
+            loss = torch.nn.functional.cross_entropy(logits, y) + dice(logits, y)
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            optimizer.step()
+            losses.append(loss.item())
+            bar.set_postfix(loss=f"{np.mean(losses[-20:]):.3f}")
+        metrics = evaluate(model, split.val, precision=config.precision)
+        record = {"epoch": epoch + 1, "loss": float(np.mean(losses)), "lr": lr,
+                  "seconds": round(time.monotonic() - started, 1), **metrics}
+        history.append(record)
+        score = _score(metrics)
+        is_best = score > best_score
+        best_score = max(best_score, score)
+        checkpoint = {"architecture": config.architecture, "model": model.state_dict(),
+                      "optimizer": optimizer.state_dict(), "epoch": epoch, "best_score": best_score,
+                      "history": history, "config": _config_record(config)}
+        _save_atomic(checkpoint, last_path)
+        if is_best:
+            _save_atomic({"architecture": config.architecture, "model": model.state_dict(), "epoch": epoch,
+                          "metrics": metrics, "config": _config_record(config)}, out / CHECKPOINT_BEST)
+        with open(out / HISTORY_FILE, "a") as fh:
+            fh.write(json.dumps(record) + "\n")
+        logger.info(
+            "epoch %d/%d loss %.4f  val IoU background %.3f crop %.3f weed %.3f  (%.0f s)%s", epoch + 1,
+            config.epochs, record["loss"], metrics["iou_background"], metrics["iou_crop"], metrics["iou_weed"],
+            record["seconds"], "  best" if is_best else "",
+        )
+    return export_checkpoint(out / CHECKPOINT_BEST, out / config.export_name, command=config.command)
+
+
+def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "") -> dict:
+    """Export a training checkpoint (best.pt or last.pt) as NAME.onnx + NAME.json + NAME.pt."""
+    import torch
+
+    checkpoint_path = Path(checkpoint_path)
+    if not checkpoint_path.exists():
+        raise UserError(f"checkpoint {checkpoint_path} does not exist")
+    try:
+        checkpoint = torch.load(checkpoint_path, map_location="cpu", weights_only=False)
+        architecture, state = checkpoint["architecture"], checkpoint["model"]
+    except (KeyError, TypeError, RuntimeError, EOFError, OSError) as exc:
+        raise UserError(f"{checkpoint_path} is not an overfomo training checkpoint ({exc})") from None
+    model = build_model(architecture)
+    model.load_state_dict(state)
+    history = checkpoint.get("history")
+    metrics = checkpoint.get("metrics") or (history[-1] if history else {})
+    config = checkpoint.get("config", {})
+    metadata = base_metadata(architecture)
+    metadata["training"] = {
+        "command": command or config.get("command", ""),
+        "checkpoint": checkpoint_path.name,
+        "epoch": checkpoint["epoch"] + 1,
+        "epochs": config.get("epochs"),
+        "steps_per_epoch": config.get("steps_per_epoch"),
+        "batch_size": config.get("batch_size"),
+        "crop_px": config.get("augment", {}).get("crop_px"),
+        "seed": config.get("seed"),
+        "data": config.get("data"),
+        "exclude_fields": config.get("exclude_fields"),
+        "validation_iou": {k[4:]: v for k, v in metrics.items() if k.startswith("iou_")},
+    }
+    paths = export_model_files(model, Path(out_onnx), metadata)
+    return {"metadata": metadata, "paths": {k: str(v) for k, v in paths.items()}}

@@ -1,0 +1,49 @@
+"""`overfomo stitch`: a flight log's frames -> a georeferenced orthomosaic (GeoTIFF)."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+from pathlib import Path
+
+from mission.errors import UserError
+
+log = logging.getLogger(__name__)
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "stitch",
+        help="stitch a flight log's frames into a georeferenced orthomosaic",
+        description=(
+            "Place every frame of a flight log by its geotag (position, heading, altitude) on a north-up grid "
+            "at the camera's ground sampling distance in the field's UTM zone; where frames overlap, each "
+            "pixel comes from the frame whose centre is nearest. Pixels no frame saw are nodata (the "
+            "GeoTIFF's mask). Frames with missing images or geotags are left out with a warning."
+        ),
+    )
+    parser.add_argument("log", type=Path, metavar="LOG", help="the flight log folder (from `overfomo fly --log`)")
+    parser.add_argument("--out", type=Path, required=True, help="the mosaic GeoTIFF to write")
+    parser.add_argument("--min-altitude-fraction", type=float, default=0.5,
+                        help="leave out frames below this share of the survey altitude (default 0.5)")
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ground_tools.stitch import stitch_log, write_mosaic
+
+    if args.out.is_dir():
+        raise UserError(f"--out {args.out} is a folder; name the GeoTIFF to write")
+    if args.out.suffix.lower() not in (".tif", ".tiff"):
+        raise UserError(f"--out {args.out} should end in .tif (a GeoTIFF)")
+    if not 0 <= args.min_altitude_fraction <= 1:
+        raise UserError(f"--min-altitude-fraction must be in [0, 1], got {args.min_altitude_fraction}")
+    result = stitch_log(args.log, min_altitude_fraction=args.min_altitude_fraction, progress=True)
+    grid = result.grid
+    write_mosaic(args.out, result.canvas.rgb, result.canvas.covered, grid,
+                 tags={"flight_log": args.log.resolve(), "frames_used": result.frames_used})
+    covered = result.canvas.covered.mean()
+    print(f"wrote {args.out}: {grid.width} x {grid.height} px at {grid.gsd_m * 100:.2f} cm/px "
+          f"({grid.crs.to_string()}), {result.frames_used} of {result.frames_total} frames, "
+          f"{covered:.0%} of the grid covered")
+    return 0

@@ -1,0 +1,152 @@
+"""`overfomo train`: train the crop/weed segmentation model and export it for onboard inference."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import shlex
+import sys
+from pathlib import Path
+
+from mission.errors import UserError
+
+logger = logging.getLogger(__name__)
+
+CAMERA_GSD_M = 0.0139  # the default camera's 1.39 cm/px at 10 m: what the model sees onboard
+
+
+def parse_seeds(text: str) -> list[int]:
+    """'1000-1003,1010' -> [1000, 1001, 1002, 1003, 1010]."""
+    seeds: list[int] = []
+    try:
+        for part in text.split(","):
+            part = part.strip()
+            if "-" in part:
+                lo, hi = (int(v) for v in part.split("-", 1))
+                if hi < lo:
+                    raise ValueError
+                seeds.extend(range(lo, hi + 1))
+            elif part:
+                seeds.append(int(part))
+    except ValueError:
+        raise UserError(f"--synthetic must list seeds like 1000-1011 or 1000,1005; got {text!r}") from None
+    if not seeds:
+        raise UserError("--synthetic names no seed")
+    if any(seed < 1000 for seed in seeds):
+        raise UserError("training seeds must be >= 1000: seeds 1-99 are the demo's and the evaluation's")
+    return seeds
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
+
+
+def register(subparsers) -> None:
+    from ground_tools.training.model import DEFAULT_ARCHITECTURE, architecture_names
+
+    parser = subparsers.add_parser(
+        "train",
+        help="train the segmentation model and export it (ONNX)",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description=(
+            "Train the onboard crop/weed segmentation model (UNet-EfficientNet-B1, 3 classes) with the paper's\n"
+            "recipe: random 256 x 256 crops, rotation, resize, flips, brightness; Adam, lr 1e-3, batch 16; plus\n"
+            "vertical motion blur on half the crops (what onboard frames look like at speed). Each epoch prints\n"
+            "the validation IoU per class and writes OUT/last.pt (resume with --resume) and OUT/best.pt; at the\n"
+            "end OUT/model.onnx + model.json + model.pt are exported from the best epoch.\n\n"
+            "Data (--data, repeatable): field folders (orthomosaic.tif + labels.tif or labels.png), WeedMap\n"
+            "orthomosaic folders (composite-png/RGB.png + groundtruth/), WeedMap tile folders (tile/RGB or\n"
+            "tile/R,G,B + groundtruth/), or folders of those; --synthetic SEEDS writes synthetic fields into\n"
+            "OUT/data first. Validation: --val-data fields, else the last --val-fraction of each field's rows.\n\n"
+            "Export only: overfomo train --export OUT/best.pt --out model.onnx"
+        ),
+    )
+    parser.add_argument("--data", type=Path, action="append", default=[], metavar="DIR",
+                        help="training data folder (repeatable)")
+    parser.add_argument("--synthetic", metavar="SEEDS",
+                        help="also generate synthetic fields with these seeds (>= 1000), e.g. 1000-1011")
+    parser.add_argument("--synthetic-size", default="30x40", metavar="WxH",
+                        help="synthetic field size in metres (default 30x40)")
+    parser.add_argument("--synthetic-gsd", type=float, default=CAMERA_GSD_M, metavar="M",
+                        help=f"synthetic field GSD, m/px (default {CAMERA_GSD_M}: the camera's)")
+    parser.add_argument("--out", type=Path, required=True, metavar="DIR",
+                        help="run folder (checkpoints, history, exported model); with --export: the .onnx file")
+    parser.add_argument("--export", type=Path, metavar="CKPT",
+                        help="only export this checkpoint to --out (NAME.onnx + NAME.json + NAME.pt)")
+    parser.add_argument("--architecture", default=DEFAULT_ARCHITECTURE, choices=architecture_names())
+    parser.add_argument("--epochs", type=_positive_int, default=20)
+    parser.add_argument("--steps-per-epoch", type=_positive_int, default=100)
+    parser.add_argument("--batch-size", type=_positive_int, default=16)
+    parser.add_argument("--crop", type=_positive_int, default=256, help="crop size in px (divisible by 32)")
+    parser.add_argument("--lr", type=float, default=1e-3, help="Adam learning rate (default 1e-3)")
+    parser.add_argument("--lr-schedule", choices=("constant", "cosine"), default="constant")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--exclude-field", action="append", default=[], metavar="NAME",
+                        help="leave out the field with this folder name (repeatable)")
+    parser.add_argument("--val-data", type=Path, action="append", default=[], metavar="DIR",
+                        help="validation fields (default: a held-out strip of each training field)")
+    parser.add_argument("--val-fraction", type=float, default=0.15)
+    parser.add_argument("--blur-probability", type=float, default=0.5,
+                        help="share of crops blurred vertically by 1-9 px (default 0.5)")
+    parser.add_argument("--precision", choices=("bf16", "fp32"), default="bf16",
+                        help="bf16 autocast (default; ~3x faster on CPUs with AMX) or fp32")
+    parser.add_argument("--threads", type=_positive_int, default=2, help="torch CPU threads (default 2)")
+    parser.add_argument("--resume", action="store_true", help="continue the run in --out from its last.pt")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar (logs one line an epoch)")
+    parser.set_defaults(handler=run)
+
+
+def _write_synthetic_fields(seeds: list[int], folder: Path, size: tuple[float, float], gsd_m: float) -> Path:
+    from mission.synth import write_synthetic_field
+
+    folder.mkdir(parents=True, exist_ok=True)
+    for seed in seeds:
+        target = folder / f"synthetic-{seed}"
+        if (target / "labels.tif").exists():
+            continue  # deterministic per seed: a resumed run reuses it
+        logger.info("writing synthetic field seed %d (%s x %s m at %s m/px)", seed, *size, gsd_m)
+        write_synthetic_field(target, seed=seed, size_m=size, gsd_m=gsd_m)
+    return folder
+
+
+def run(args) -> int:
+    from ground_tools.training.augment import AugmentConfig
+    from ground_tools.training.train import TrainConfig, export_checkpoint, train
+
+    command = "overfomo " + shlex.join(sys.argv[1:]) if sys.argv and "overfomo" in sys.argv[0] else ""
+    if args.export:
+        if args.out.suffix != ".onnx":
+            raise UserError(f"with --export, --out is the model file and must end in .onnx, got {args.out}")
+        result = export_checkpoint(args.export, args.out, command=command)
+        for path in result["paths"].values():
+            print(path)
+        return 0
+    data = list(args.data)
+    if args.synthetic:
+        from overfomo.commands.field import parse_size
+
+        seeds = parse_seeds(args.synthetic)
+        data.append(_write_synthetic_fields(seeds, args.out / "data", parse_size(args.synthetic_size),
+                                            args.synthetic_gsd))
+    if not data:
+        raise UserError("no training data: pass --data DIR (repeatable) and/or --synthetic SEEDS")
+    if not 0 <= args.blur_probability <= 1:
+        raise UserError(f"--blur-probability must be in [0, 1], got {args.blur_probability}")
+    config = TrainConfig(
+        data=tuple(data), out=args.out, architecture=args.architecture, epochs=args.epochs,
+        steps_per_epoch=args.steps_per_epoch, batch_size=args.batch_size, learning_rate=args.lr,
+        lr_schedule=args.lr_schedule, seed=args.seed, exclude_fields=tuple(args.exclude_field),
+        val_data=tuple(args.val_data), val_fraction=args.val_fraction,
+        augment=AugmentConfig(crop_px=args.crop, blur_probability=args.blur_probability),
+        precision=args.precision, threads=args.threads, resume=args.resume, command=command,
+    )
+    result = train(config, progress=not args.no_progress)
+    for path in result["paths"].values():
+        print(path)
+    return 0

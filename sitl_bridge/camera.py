@@ -1,0 +1,165 @@
+"""The camera emulator: the frame a gimbal-stabilised nadir camera sees at a vehicle pose, cut from the
+field's orthomosaic.
+
+Geometry: the image centre is the point below the vehicle; image 'up' is the vehicle's heading and image
+'right' is to its right, so the long side (640 px by default) lies across the track. The ground sampling
+distance follows the altitude (2 H tan(HFOV / 2) / width). One affine map from image pixels to mosaic
+pixels covers the frame (a 9 m footprint has no measurable projection curvature); it includes the
+projection's grid convergence and scale at the pose, so 'north' is true north. Resampling is bilinear
+from a copy of the mosaic pre-reduced (area averaging) to about the camera's GSD, which is what a lens
+and sensor do to a 1 cm/px scene. Outside the mosaic the frame is black (nodata), never an error.
+Motion blur: `mission.motion_blur` along the image's vertical axis (the direction of flight).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from pyproj import CRS, Geod, Transformer
+
+from mission.camera import CameraModel
+from mission.errors import FieldError
+from mission.geodesy import WGS84
+from mission.motion_blur import blur_length_px, motion_blur
+
+_GEOD = Geod(ellps="WGS84")
+PREREDUCE_BELOW = 0.8  # pre-reduce the mosaic when its GSD is finer than 0.8 x the camera's
+
+
+@dataclass(frozen=True, kw_only=True)
+class CameraPose:
+    """Where the camera is: WGS84 degrees, metres above the ground (home), heading in degrees clockwise
+    from true north, and the ground speed that sets the motion blur."""
+
+    lat: float
+    lon: float
+    alt: float
+    yaw_deg: float
+    speed_mps: float = 0.0
+
+
+@dataclass(frozen=True)
+class Mosaic:
+    """An RGB orthomosaic in memory: H x W x 3 uint8, its affine transform (rasterio convention: pixel
+    corner (0, 0) at the top left) and its CRS."""
+
+    image: np.ndarray
+    transform: object  # affine.Affine
+    crs: CRS
+
+    @property
+    def gsd_m(self) -> float:
+        return float(math.hypot(self.transform.a, self.transform.d))
+
+
+def load_mosaic(path: str | Path, *, target_gsd_m: float | None = None) -> Mosaic:
+    """Read an RGB GeoTIFF (3 or 4 bands of uint8; 1 band is shown as grey), reduced by area averaging to
+    about `target_gsd_m` when it is finer. Raises FieldError for a missing or unusable file."""
+    import cv2
+    import rasterio
+    from affine import Affine
+
+    path = Path(path)
+    if not path.exists():
+        raise FieldError(f"{path}: no orthomosaic; the camera emulator needs FIELD/orthomosaic.tif "
+                         "(make one with `overfomo field synth`)")
+    try:
+        with rasterio.open(path) as src:
+            if src.crs is None:
+                raise FieldError(f"{path}: the orthomosaic has no CRS; it must be georeferenced")
+            if src.count not in (1, 3, 4):
+                raise FieldError(f"{path}: the orthomosaic has {src.count} bands; expected RGB (3)")
+            if src.dtypes[0] != "uint8":
+                raise FieldError(f"{path}: the orthomosaic is {src.dtypes[0]}; expected 8-bit RGB (uint8)")
+            transform = src.transform
+            crs = CRS.from_user_input(src.crs.to_wkt())
+            data = src.read(indexes=[1, 2, 3] if src.count >= 3 else [1, 1, 1])
+    except rasterio.errors.RasterioError as exc:
+        raise FieldError(f"{path}: cannot read the orthomosaic: {exc}") from None
+    if abs(transform.b) > 1e-12 or abs(transform.d) > 1e-12:
+        raise FieldError(f"{path}: the orthomosaic is rotated; it must be north-up")
+    image = np.ascontiguousarray(np.moveaxis(data, 0, -1))
+    gsd = abs(transform.a)
+    if target_gsd_m is not None and gsd < PREREDUCE_BELOW * target_gsd_m:
+        factor = gsd / target_gsd_m
+        width = max(1, int(round(image.shape[1] * factor)))
+        height = max(1, int(round(image.shape[0] * factor)))
+        reduced = cv2.resize(image, (width, height), interpolation=cv2.INTER_AREA)
+        transform = transform * Affine.scale(image.shape[1] / width, image.shape[0] / height)
+        image = reduced
+    return Mosaic(image=image, transform=transform, crs=crs)
+
+
+def ground_axes(pose: CameraPose, crs: CRS, to_raster: Transformer | None = None
+                ) -> tuple[tuple[float, float], tuple[float, float], tuple[float, float]]:
+    """The pose's ground point in raster CRS coordinates and the raster-CRS vectors of one true metre
+    east and one true metre north there (grid convergence and scale included)."""
+    to_raster = to_raster or Transformer.from_crs(WGS84, crs, always_xy=True)
+    lon_e, lat_e, _ = _GEOD.fwd(pose.lon, pose.lat, 90.0, 1.0)
+    lon_n, lat_n, _ = _GEOD.fwd(pose.lon, pose.lat, 0.0, 1.0)
+    xs, ys = to_raster.transform([pose.lon, lon_e, lon_n], [pose.lat, lat_e, lat_n])
+    centre = (xs[0], ys[0])
+    return centre, (xs[1] - xs[0], ys[1] - ys[0]), (xs[2] - xs[0], ys[2] - ys[0])
+
+
+def frame_matrix(transform, crs: CRS, pose: CameraPose, camera: CameraModel,
+                 to_raster: Transformer | None = None) -> np.ndarray:
+    """The 2 x 3 affine map from frame pixel indices (x right, y down) to mosaic pixel indices."""
+    centre, east, north = ground_axes(pose, crs, to_raster)
+    gsd = 2.0 * pose.alt * math.tan(math.radians(camera.hfov_deg) / 2.0) / camera.width_px
+    yaw = math.radians(pose.yaw_deg)
+    # True east/north metres of one frame pixel to the right and one pixel down (= backwards).
+    right_en = (math.cos(yaw) * gsd, -math.sin(yaw) * gsd)
+    down_en = (-math.sin(yaw) * gsd, -math.cos(yaw) * gsd)
+
+    def to_crs(en):
+        return (en[0] * east[0] + en[1] * north[0], en[0] * east[1] + en[1] * north[1])
+
+    right, down = to_crs(right_en), to_crs(down_en)
+    # Frame pixel (x, y) has its centre (x + 0.5, y + 0.5) pixels from the frame's top-left corner.
+    ox = centre[0] - (camera.width_px / 2.0 - 0.5) * right[0] - (camera.height_px / 2.0 - 0.5) * down[0]
+    oy = centre[1] - (camera.width_px / 2.0 - 0.5) * right[1] - (camera.height_px / 2.0 - 0.5) * down[1]
+    crs_from_frame = np.array([[right[0], down[0], ox], [right[1], down[1], oy], [0.0, 0.0, 1.0]])
+    inv = ~transform  # CRS -> pixel corner coordinates
+    pixel_from_crs = np.array([[inv.a, inv.b, inv.c - 0.5], [inv.d, inv.e, inv.f - 0.5], [0.0, 0.0, 1.0]])
+    return (pixel_from_crs @ crs_from_frame)[:2]
+
+
+def render_frame(mosaic: np.ndarray, transform, crs: CRS, pose: CameraPose, camera: CameraModel, *,
+                 blur: bool = True, exposure_s: float | None = None,
+                 to_raster: Transformer | None = None) -> np.ndarray:
+    """The H x W x 3 uint8 frame at `pose`: resampled from `mosaic` (H x W x 3 uint8 with its affine
+    `transform` and `crs`), black outside it, blurred vertically by the speed's kernel when `blur`."""
+    import cv2
+
+    matrix = frame_matrix(transform, crs, pose, camera, to_raster)
+    frame = cv2.warpAffine(mosaic, matrix, (camera.width_px, camera.height_px),
+                           flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
+                           borderMode=cv2.BORDER_CONSTANT, borderValue=(0, 0, 0))
+    if blur:
+        gsd = camera.gsd_m * pose.alt / camera.altitude_m if pose.alt > 0 else camera.gsd_m
+        length = blur_length_px(pose.speed_mps, exposure_s=exposure_s, gsd_m=gsd if exposure_s else None)
+        frame = motion_blur(frame, length)
+    return frame
+
+
+class CameraEmulator:
+    """A mosaic loaded once, with its CRS transformer: renders frames at poses."""
+
+    def __init__(self, mosaic: Mosaic, camera: CameraModel, *, exposure_s: float | None = None):
+        self.mosaic = mosaic
+        self.camera = camera
+        self.exposure_s = exposure_s
+        self._to_raster = Transformer.from_crs(WGS84, mosaic.crs, always_xy=True)
+
+    @classmethod
+    def from_file(cls, path: str | Path, camera: CameraModel, *, exposure_s: float | None = None
+                  ) -> CameraEmulator:
+        return cls(load_mosaic(path, target_gsd_m=camera.gsd_m), camera, exposure_s=exposure_s)
+
+    def render(self, pose: CameraPose, *, blur: bool = True) -> np.ndarray:
+        return render_frame(self.mosaic.image, self.mosaic.transform, self.mosaic.crs, pose, self.camera,
+                            blur=blur, exposure_s=self.exposure_s, to_raster=self._to_raster)

@@ -1,0 +1,117 @@
+"""The simulated vehicle: navigator + dynamics + sensors (GPS fix and noise, battery), advanced in fixed
+steps of simulated time. Deterministic for a seed; no sockets and no clock.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from mission.geodesy import LocalFrame
+from sitl_bridge.dynamics import Environment, Limits, VehicleState, step
+from sitl_bridge.navigator import Navigator
+from sitl_bridge.params import ParamStore
+
+GPS_NOISE_TIME_CONSTANT_S = 10.0  # an EKF-smoothed GPS error wanders slowly
+
+
+@dataclass(frozen=True, kw_only=True)
+class VehicleConfig:
+    home_lat: float
+    home_lon: float
+    home_amsl: float = 100.0
+    seed: int = 0
+    step_s: float = 0.02  # 50 Hz of simulated time
+    wind_speed: float = 0.0  # m/s
+    wind_from_deg: float = 0.0  # where the wind comes from, clockwise from north
+    gust_sigma: float | None = None  # default: 15 % of the wind speed
+    gps_noise_m: float = 0.0  # standard deviation of the reported horizontal position error
+    gps_fix_after_s: float = 1.0  # simulated seconds from boot until the GPS has a 3D fix
+
+
+class SimVehicle:
+    def __init__(self, config: VehicleConfig, params: ParamStore):
+        self.config = config
+        self.params = params
+        self.frame = LocalFrame(config.home_lat, config.home_lon)
+        self.state = VehicleState()
+        self.navigator = Navigator(params=params, frame=self.frame, home_amsl=config.home_amsl)
+        self._rng = np.random.default_rng(config.seed)
+        toward = math.radians(config.wind_from_deg + 180.0)
+        gust = config.gust_sigma if config.gust_sigma is not None else 0.15 * config.wind_speed
+        self.env = Environment(wind_north=config.wind_speed * math.cos(toward),
+                               wind_east=config.wind_speed * math.sin(toward), gust_sigma=gust)
+        self._gps_error = (0.0, 0.0)
+        self._noise_buffer = np.empty((0, 4))
+
+    # -- sensors -------------------------------------------------------------------------------------------
+    @property
+    def t(self) -> float:
+        return self.state.t
+
+    @property
+    def has_fix(self) -> bool:
+        return self.state.t >= self.config.gps_fix_after_s
+
+    @property
+    def battery_fraction(self) -> float:
+        return max(0.0, 1.0 - self.state.battery_used_mah / self.params["BAT1_CAPACITY"])
+
+    @property
+    def battery_voltage(self) -> float:
+        cells = self.params["BAT1_N_CELLS"]
+        return cells * (3.5 + 0.7 * self.battery_fraction) - 0.01 * self.state.current_a
+
+    def limits(self) -> Limits:
+        p = self.params
+        return Limits(vel_max=p["MPC_XY_VEL_MAX"], acc_hor=p["MPC_ACC_HOR"], jerk=p["MPC_JERK_AUTO"],
+                      yaw_rate=math.radians(p["MPC_YAWRAUTO_MAX"]), battery_mah=p["BAT1_CAPACITY"])
+
+    def true_position(self) -> tuple[float, float, float]:
+        """(lat, lon, alt above home) of the vehicle."""
+        lat, lon = self.frame.ned_to_wgs84(self.state.north, self.state.east)
+        return float(lat), float(lon), self.state.alt - 0.0
+
+    def reported_ned(self) -> tuple[float, float]:
+        """The position estimate a client sees: the truth plus the GPS error."""
+        return self.state.north + self._gps_error[0], self.state.east + self._gps_error[1]
+
+    def reported_position(self) -> tuple[float, float]:
+        north, east = self.reported_ned()
+        lat, lon = self.frame.ned_to_wgs84(north, east)
+        return float(lat), float(lon)
+
+    def home_position(self) -> tuple[float, float, float]:
+        nav = self.navigator
+        lat, lon = self.frame.ned_to_wgs84(nav.home_north, nav.home_east)
+        return float(lat), float(lon), nav.home_amsl
+
+    # -- time ----------------------------------------------------------------------------------------------
+    def _noise(self) -> np.ndarray:
+        if not len(self._noise_buffer):
+            self._noise_buffer = self._rng.standard_normal((4096, 4))
+        value, self._noise_buffer = self._noise_buffer[0], self._noise_buffer[1:]
+        return value
+
+    def advance(self) -> VehicleState:
+        """One fixed step of simulated time."""
+        dt = self.config.step_s
+        setpoint = self.navigator.update(self.state, battery_fraction=self.battery_fraction)
+        motors = self.navigator.armed
+        if motors != self.state.motors_on:
+            self.state = replace(self.state, motors_on=motors)
+        noise = self._noise() if (self.env.gust_sigma > 0 or self.config.gps_noise_m > 0) else None
+        gust_noise = (float(noise[0]), float(noise[1])) if noise is not None else (0.0, 0.0)
+        self.state = step(self.state, setpoint, self.limits(), self.env, dt, gust_noise)
+        if self.config.gps_noise_m > 0 and noise is not None:
+            decay = math.exp(-dt / GPS_NOISE_TIME_CONSTANT_S)
+            spread = self.config.gps_noise_m * math.sqrt(1.0 - decay * decay)
+            self._gps_error = (self._gps_error[0] * decay + spread * float(noise[2]),
+                               self._gps_error[1] * decay + spread * float(noise[3]))
+        return self.state
+
+    def run_until(self, t: float) -> None:
+        while self.state.t + 1e-9 < t:
+            self.advance()

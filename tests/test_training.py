@@ -1,0 +1,211 @@
+"""ground_tools.training: data layouts, augmentation, a few training steps, export round trip, the CLI."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+cv2 = pytest.importorskip("cv2")
+
+from ground_tools.training.augment import AugmentConfig, sample_crop  # noqa: E402
+from ground_tools.training.data import colour_labels_to_classes, load_sources  # noqa: E402
+from ground_tools.training.model import build_model  # noqa: E402
+from ground_tools.training.train import (  # noqa: E402
+    TrainConfig,
+    confusion_counts,
+    iou_from_confusion,
+    sample_batch,
+    split_rasters,
+    to_input_tensor,
+    train,
+)
+from mission.errors import UserError  # noqa: E402
+from overfomo.cli import main  # noqa: E402
+
+
+def _toy_raster(rng: np.random.Generator, height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
+    """Brown soil with green crop rows and red-ish weed blobs: learnable in a few steps."""
+    image = np.empty((height, width, 3), dtype=np.uint8)
+    image[:] = (120, 80, 50)
+    labels = np.zeros((height, width), dtype=np.uint8)
+    for x in range(6, width, 24):
+        labels[:, x:x + 8] = 1
+    for _ in range(max(1, height * width // 4000)):
+        y, x = int(rng.integers(0, height - 6)), int(rng.integers(0, width - 6))
+        labels[y:y + 6, x:x + 6] = 2
+    image[labels == 1] = (40, 160, 40)
+    image[labels == 2] = (150, 170, 40)
+    noise = rng.integers(-15, 16, size=image.shape)
+    return np.clip(image.astype(int) + noise, 0, 255).astype(np.uint8), labels
+
+
+def _write_png_field(folder: Path, rng, height=160, width=192) -> Path:
+    """A field folder in the contract's layout, with a WeedMap-style colour labels.png and a GeoTIFF."""
+    import rasterio
+    from rasterio.transform import from_origin
+
+    image, labels = _toy_raster(rng, height, width)
+    folder.mkdir(parents=True)
+    profile = dict(driver="GTiff", width=width, height=height, count=3, dtype="uint8", crs="EPSG:32632",
+                   transform=from_origin(350000, 5600000, 0.0139, 0.0139))
+    with rasterio.open(folder / "orthomosaic.tif", "w", **profile) as dst:
+        dst.write(np.moveaxis(image, 2, 0))
+    colours = np.zeros((height, width, 3), dtype=np.uint8)
+    colours[labels == 1] = (0, 255, 0)
+    colours[labels == 2] = (255, 0, 0)
+    cv2.imwrite(str(folder / "labels.png"), cv2.cvtColor(colours, cv2.COLOR_RGB2BGR))
+    return folder
+
+
+@pytest.fixture(scope="module")
+def toy_fields(tmp_path_factory) -> Path:
+    root = tmp_path_factory.mktemp("fields")
+    rng = np.random.default_rng(7)
+    for name in ("a", "b"):
+        _write_png_field(root / name, rng)
+    return root
+
+
+def test_colour_labels_map_to_classes():
+    colours = np.array([[[0, 0, 0], [0, 255, 0], [255, 0, 0], [250, 5, 5]]], dtype=np.uint8)
+    assert colour_labels_to_classes(colours).tolist() == [[0, 1, 2, 2]]
+
+
+def test_field_folders_load_and_exclude_by_name(toy_fields):
+    rasters = load_sources([toy_fields])
+    assert sorted(r.field for r in rasters) == ["a", "b"]
+    assert rasters[0].image.shape == (160, 192, 3) and rasters[0].labels.dtype == np.uint8
+    assert set(np.unique(rasters[0].labels)) == {0, 1, 2}
+    assert [r.field for r in load_sources([toy_fields], exclude_fields=("a",))] == ["b"]
+    with pytest.raises(UserError, match="names no field"):
+        load_sources([toy_fields], exclude_fields=("zzz",))
+
+
+def test_weedmap_tile_layout_loads(tmp_path):
+    rng = np.random.default_rng(1)
+    field = tmp_path / "003"
+    (field / "tile" / "RGB").mkdir(parents=True)
+    (field / "groundtruth").mkdir()
+    for frame in ("frame0000", "frame0001"):
+        image, labels = _toy_raster(rng, 48, 64)
+        cv2.imwrite(str(field / "tile" / "RGB" / f"{frame}.png"), cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
+        cv2.imwrite(str(field / "groundtruth" / f"003_{frame}_GroundTruth_iMap.png"), labels)
+    rasters = load_sources([tmp_path])
+    assert [(r.field, r.name) for r in rasters] == [("003", "frame0000"), ("003", "frame0001")]
+    assert rasters[1].labels.max() == 2
+
+
+def test_dataset_folder_without_labels_is_a_user_error(tmp_path):
+    (tmp_path / "f").mkdir()
+    (tmp_path / "f" / "orthomosaic.tif").write_bytes(b"")
+    with pytest.raises(UserError, match="no labels.tif or labels.png"):
+        load_sources([tmp_path / "f"])
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(UserError, match="holds no training field"):
+        load_sources([tmp_path / "empty"])
+
+
+def test_label_image_of_the_wrong_size_is_a_user_error(tmp_path):
+    folder = _write_png_field(tmp_path / "f", np.random.default_rng(2))
+    cv2.imwrite(str(folder / "labels.png"), np.zeros((10, 10, 3), dtype=np.uint8))
+    with pytest.raises(UserError, match="same grid"):
+        load_sources([folder])
+
+
+def test_augmented_crops_keep_labels_aligned():
+    rng = np.random.default_rng(0)
+    image, labels = _toy_raster(rng, 200, 200)
+    config = AugmentConfig(crop_px=64, blur_probability=0.0, brightness_range=(1, 1), contrast_range=(1, 1))
+    for _ in range(5):
+        crop, crop_labels = sample_crop(image, labels, rng, config)
+        assert crop.shape == (64, 64, 3) and crop_labels.shape == (64, 64)
+        soil = crop[crop_labels == 0].astype(int)
+        green = crop[crop_labels == 1].astype(int)
+        # Interpolation only blends at edges: most crop pixels are green, most soil pixels are not.
+        assert np.median(green[:, 1] - green[:, 0]) > 50 and np.median(soil[:, 1] - soil[:, 0]) < 0
+
+
+def test_validation_strip_is_never_sampled(toy_fields):
+    rasters = load_sources([toy_fields])
+    config = AugmentConfig(crop_px=32)
+    split = split_rasters(rasters, val_rasters=None, val_fraction=0.2, tile_px=32, max_val_tiles=100,
+                          augment=config)
+    assert all(region.labels.shape[0] == 160 - 32 for region in split.train)  # the last 32 rows held out
+    assert len(split.val) == 2 * (192 // 32)
+    images, labels = sample_batch(split.train, np.random.default_rng(0), 4, config)
+    assert images.shape == (4, 32, 32, 3) and labels.shape == (4, 32, 32)
+
+
+def test_iou_from_confusion():
+    truth = np.array([0, 0, 1, 1, 2, 2])
+    pred = np.array([0, 1, 1, 1, 2, 0])
+    iou = iou_from_confusion(confusion_counts(pred, truth))
+    assert iou == pytest.approx([1 / 3, 2 / 3, 1 / 2])
+
+
+def test_a_few_training_steps_lower_the_loss():
+    torch.manual_seed(0)
+    rng = np.random.default_rng(0)
+    model = build_model("unet-tiny")
+    optimizer = torch.optim.Adam(model.parameters(), lr=1e-2)
+    batches = [_toy_raster(rng, 64, 64) for _ in range(4)]
+    x = to_input_tensor(np.stack([b[0] for b in batches]))
+    y = torch.from_numpy(np.stack([b[1] for b in batches]).astype(np.int64))
+    losses = []
+    for _ in range(8):
+        loss = torch.nn.functional.cross_entropy(model(x), y)
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+        losses.append(loss.item())
+    assert losses[-1] < 0.7 * losses[0]
+
+
+def test_unknown_architecture_lists_the_choices():
+    with pytest.raises(UserError, match="unet-efficientnet-b1, unet-tiny"):
+        build_model("resnet-9000")
+
+
+def test_train_resume_and_export_round_trip(toy_fields, tmp_path):
+    from companion.perception import Segmenter
+
+    out = tmp_path / "run"
+    base = dict(data=(toy_fields,), out=out, architecture="unet-tiny", steps_per_epoch=2, batch_size=2,
+                augment=AugmentConfig(crop_px=32), precision="fp32", val_tiles=4)
+    first = train(TrainConfig(epochs=1, **base), progress=False)
+    history = [json.loads(line) for line in (out / "history.jsonl").read_text().splitlines()]
+    assert [h["epoch"] for h in history] == [1]
+    assert {"iou_background", "iou_crop", "iou_weed"} <= set(history[0])
+    with pytest.raises(UserError, match="--resume"):
+        train(TrainConfig(epochs=1, **base), progress=False)
+    train(TrainConfig(epochs=2, resume=True, **base), progress=False)
+    history = [json.loads(line) for line in (out / "history.jsonl").read_text().splitlines()]
+    assert [h["epoch"] for h in history] == [1, 2]
+    # The exported files load in both backends and agree with the checkpoint's torch model.
+    onnx_path = Path(first["paths"]["onnx"])
+    frame = np.random.default_rng(5).integers(0, 256, size=(40, 56, 3), dtype=np.uint8)
+    metadata = json.loads(onnx_path.with_suffix(".json").read_text())
+    assert metadata["architecture"] == "unet-tiny" and metadata["training"]["validation_iou"]
+    checkpoint = torch.load(out / "best.pt", weights_only=False)
+    model = build_model("unet-tiny")
+    model.load_state_dict(checkpoint["model"])
+    from companion.perception import pad_to_multiple
+
+    padded, _ = pad_to_multiple(frame, 8)
+    with torch.no_grad():
+        logits = model.eval()(to_input_tensor(padded[None]).contiguous())[0, :, :40, :56].numpy()
+    assert np.abs(Segmenter.load(onnx_path).logits(frame) - logits).max() < 1e-4
+    assert np.abs(Segmenter.load(onnx_path, backend="torch").logits(frame) - logits).max() < 1e-4
+
+
+def test_cli_bad_input_exits_2_without_output(tmp_path, capsys):
+    assert main(["train", "--data", str(tmp_path / "missing"), "--out", str(tmp_path / "run")]) == 2
+    assert "does not exist" in capsys.readouterr().err
+    assert main(["train", "--synthetic", "5-6", "--out", str(tmp_path / "run")]) == 2
+    assert ">= 1000" in capsys.readouterr().err
+    assert main(["train", "--export", str(tmp_path / "none.pt"), "--out", str(tmp_path / "m.onnx")]) == 2
+    assert not (tmp_path / "m.onnx").exists() and not (tmp_path / "run").exists()
