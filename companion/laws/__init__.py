@@ -1,0 +1,1 @@
+"""Speed-law presets shipped with the package (TOML)."""
