@@ -39,7 +39,14 @@ from mission.errors import UserError
 
 log = logging.getLogger(__name__)
 
-DEFAULT_LAW_FILE = Path(__file__).parent / "models" / "default-law.toml"
+DEFAULT_MODEL_FILE = Path(__file__).parent / "models" / "default.onnx"
+
+
+def law_file_for_model(model: Path | None) -> Path:
+    """Where the law calibrated to a model lives: NAME-law.toml beside NAME.onnx
+    (companion/models/default-law.toml for the shipped model)."""
+    model = Path(model) if model is not None else DEFAULT_MODEL_FILE
+    return model.with_name(f"{model.stem}-law.toml")
 NAV_WAYPOINT, NAV_RETURN_TO_LAUNCH, NAV_LAND, NAV_TAKEOFF = 16, 20, 21, 22
 POSITIONAL_COMMANDS = frozenset({NAV_WAYPOINT, 17, 18, 19, NAV_LAND, NAV_TAKEOFF})
 
@@ -97,8 +104,8 @@ class MissionPlan:
     description: dict
 
 
-def load_mission(config: FlyConfig) -> MissionPlan:
-    """The mission from --mission FILE, or planned on the spot for --field DIR."""
+def load_mission(config: FlyConfig) -> MissionPlan | FieldToPlan:
+    """The mission from --mission FILE, or the field of --field DIR (planned once home is known)."""
     if (config.mission is None) == (config.field is None):
         raise UserError("give exactly one of --mission FILE or --field DIR")
     if config.mission is not None:
@@ -109,15 +116,43 @@ def load_mission(config: FlyConfig) -> MissionPlan:
         return MissionPlan(items=items, source=str(config.mission),
                            description={"file": str(config.mission), "items": len(items)})
     from mission.field import load_field_dir
-    from mission.items import build_mission
-    from mission.planning import plan_coverage
 
-    folder = load_field_dir(config.field)
-    plan = plan_coverage(folder.field)
-    mission = build_mission(plan, speed_mps=config.nominal or 3.0)
-    items = list(mission.items)
-    return MissionPlan(items=items, source=str(config.field),
-                       description={"field": str(config.field), "items": len(items), "planner": "stc"})
+    return FieldToPlan(folder=load_field_dir(config.field))
+
+
+@dataclass(frozen=True)
+class FieldToPlan:
+    folder: Any  # mission.field.FieldFolder
+
+    def check_is_here(self, home: tuple[float, float, float], max_distance_m: float) -> None:
+        from shapely.geometry import Point, Polygon
+
+        from mission.geodesy import LocalFrame
+
+        frame = LocalFrame(home[0], home[1])
+        outline = self.folder.field.outline  # x = lon, y = lat
+        lat, lon = outline.centroid.y, outline.centroid.x
+        if math.hypot(*frame.to_local(lat, lon)) <= max_distance_m:
+            return
+        # Far from the centroid; the nearest edge decides (a long field may still start here).
+        east, north = frame.to_local(*zip(*[(y, x) for x, y in outline.exterior.coords], strict=True))
+        distance = Polygon(list(zip(east, north, strict=True))).distance(Point(0.0, 0.0))
+        if distance > max_distance_m:
+            where = f"{distance / 1000:.1f} km" if distance >= 1000 else f"{distance:.0f} m"
+            raise UserError(f"field {self.folder.path} is {where} from the vehicle's home ({home[0]:.6f}, "
+                            f"{home[1]:.6f}): is it for another place?")
+
+    def plan(self, home: tuple[float, float, float], nominal: float) -> MissionPlan:
+        """Plan the coverage from the vehicle's home, as `overfomo plan` would."""
+        from mission.items import build_mission
+        from mission.planning import plan_coverage
+
+        plan = plan_coverage(self.folder.field, start=(home[0], home[1]))
+        mission = build_mission(plan, self.folder.field, nominal_speed=nominal, home=(home[0], home[1]))
+        items = list(mission.items)
+        return MissionPlan(items=items, source=str(self.folder.path), description={
+            "field": str(self.folder.path), "items": len(items), "planner": plan.planner,
+            "heading_deg": plan.heading_deg, "lanes": plan.lanes, "length_m": plan.length_m})
 
 
 def build_law(config: FlyConfig):
@@ -128,8 +163,9 @@ def build_law(config: FlyConfig):
         raise UserError(f"unknown --law {config.law!r}; choose overfomo or constant")
     law_file = config.law_config
     source = str(law_file) if law_file else None
-    if law_file is None and config.law == "overfomo" and DEFAULT_LAW_FILE.is_file():
-        law_file, source = DEFAULT_LAW_FILE, f"calibrated key points shipped with the default model ({DEFAULT_LAW_FILE.name})"
+    calibrated = law_file_for_model(config.model)
+    if law_file is None and config.law == "overfomo" and calibrated.is_file():
+        law_file, source = calibrated, f"key points calibrated to the model ({calibrated})"
     file_config = load_law_config(law_file) if law_file is not None else None
     nominal = config.nominal if config.nominal is not None else (file_config.nominal if file_config else 3.0)
     if config.law == "constant":
@@ -214,6 +250,13 @@ class Flight:
         self._inference = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="inference")
         self._inference_busy: concurrent.futures.Future | None = None
         self._rtl_requested = False
+        self._rtl_reason: str | None = None
+        self._background: set[asyncio.Task] = set()
+        self._reboots_handled = 0
+        self._last_mission_current = 0
+        self._last_vehicle_t: float | None = None
+        self._elapsed_before_reboot = 0.0
+        self._landed_since: float | None = None
 
     # -- events ----------------------------------------------------------------------------------------------
 
@@ -251,6 +294,9 @@ class Flight:
         try:
             await self.link.connect()
             home = await self.link.wait_ready()
+            if isinstance(mission, FieldToPlan):
+                mission.check_is_here(home, config.max_home_distance_m)
+                mission = mission.plan(home, law.nominal)
             check_mission_is_here(mission.items, home, config.max_home_distance_m)
             vehicle_max = await self._vehicle_speed_limit()
             if vehicle_max is not None and (limits.vehicle_max_mps is None or vehicle_max < limits.vehicle_max_mps):
@@ -280,14 +326,18 @@ class Flight:
             param = ParamAsync(self.link._system)
         except Exception:  # noqa: BLE001 - no param plugin, no limit
             return None
-        for name, scale in (("MPC_XY_VEL_MAX", 1.0), ("WPNAV_SPEED", 0.01)):
-            try:
-                value = await asyncio.wait_for(param.get_param_float(name), 1.5)
-            except Exception:  # noqa: BLE001 - unknown parameter or no answer
-                continue
-            if value and value > 0:
-                return float(value) * scale
-        return None
+        try:
+            for name, scale in (("MPC_XY_VEL_MAX", 1.0), ("WPNAV_SPEED", 0.01)):
+                try:
+                    value = await asyncio.wait_for(param.get_param_float(name), 1.5)
+                except Exception:  # noqa: BLE001 - unknown parameter or no answer
+                    continue
+                if value and value > 0:
+                    return float(value) * scale
+            return None
+        finally:
+            with contextlib.suppress(Exception):
+                param.destroy()
 
     def _prepare_budget(self, mission: MissionPlan, home) -> None:
         from mission.geodesy import LocalFrame
@@ -305,7 +355,7 @@ class Flight:
             "kind": "overfomo-flight",
             "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
             "mission": {**mission.description, "items": [_item_dict(i) for i in mission.items]},
-            "law": {**self.law.as_dict(), "source": self.law_source},
+            "law": _law_metadata(self.law, self.law_source),
             "limits": asdict(self.limits),
             "camera": {"url": config.camera, "description": camera.description, **CameraModel().as_dict()},
             "model": _describe_segmenter(self.segmenter, config.model),
@@ -351,9 +401,16 @@ class Flight:
         return FlightResult(exit_code=self.exit_code, outcome=self.outcome or "", log_dir=self.log_dir,
                             frames=self.frames, commands=self.commands, events=self.events)
 
-    async def _start(self) -> bool:
-        """Arm, take off and start the mission (--auto-start), or wait for the pilot to do it."""
+    async def _start(self, resume_at: int | None = None) -> bool:
+        """Arm, take off and start the mission (--auto-start), or wait for the pilot to do it. `resume_at`:
+        the mission item to go on from (after an autopilot restart)."""
         link = self.link
+        if resume_at is not None:
+            try:
+                await self._with_frames(link.set_current_mission_item(resume_at))
+            except CommandFailed as exc:
+                self.event("resume_failed", f"could not set the mission to item {resume_at}: {exc}")
+                return self._finish(f"resume failed: {exc}", EXIT_ABORTED)
         if not self.config.auto_start:
             self.event("waiting", "mission uploaded: waiting for the pilot to start it (AUTO.MISSION)")
             while not await link.wait_until(lambda s: s.mode == MISSION_MODE, 1.0):
@@ -406,17 +463,28 @@ class Flight:
         return False
 
     async def _watch_vehicle(self) -> None:
+        """Keeps watching whatever goes wrong in one update: a flying vehicle needs its watcher."""
+        while True:
+            try:
+                await self._watch_vehicle_updates()
+            except asyncio.CancelledError:
+                raise
+            except Exception as exc:  # noqa: BLE001 - logged, then back to watching
+                log.debug("vehicle watcher", exc_info=True)
+                self.event("error", f"vehicle watcher: {type(exc).__name__}: {exc}")
+                await asyncio.sleep(0.1)
+
+    async def _watch_vehicle_updates(self) -> None:
         """Mode changes, mission progress and the link, as they happen (not only when a frame comes)."""
         state = self.link.state
         last_current = -1
         was_connected = True
         while True:
-            state.changed.clear()
-            with contextlib.suppress(TimeoutError):
-                await asyncio.wait_for(state.changed.wait(), 0.5)
+            await state.next_change(0.5)
             if state.connected and not was_connected:
                 self.commander.observe_link_restored()
             was_connected = state.connected
+            await self._watchdog()
             note = self.commander.observe_mode(state.mode)
             if note:
                 self.event("mode", note, mode=state.mode)
@@ -426,15 +494,38 @@ class Flight:
                         self.planner.start(self.link.vehicle_time or 0.0)
                         if self.takeoff_t is None:
                             self.takeoff_t = self.link.vehicle_time
+                    else:
+                        self.planner.resume(self.link.vehicle_time or 0.0)
                     await self._send(self.planner.target, "mode change")
+            if state.reboots == self._reboots_handled:
+                self._last_vehicle_t = self.link.vehicle_time
+                if state.mode == MISSION_MODE and self.mission_started:
+                    self._last_mission_current = state.mission_current
             if state.mission_current != last_current:
                 last_current = state.mission_current
                 if self.progress is not None:
                     self.progress.mission(state.mission_current, state.mission_total)
-            if self.mission_started and state.mission_finished:
+            if self.mission_started and (state.mission_finished or self._on_return_leg(state.mission_current)):
                 note = self.commander.observe_mission_finished()
                 if note:
-                    self.event("mission_finished", note)
+                    self.event("mission_finished", note if state.mission_finished else
+                               "survey done, the mission's return leg began: adaptation stopped")
+
+    async def _watchdog(self) -> None:
+        """Frames that stopped coming: back to nominal. Runs on every telemetry update, so its clock (the
+        vehicle's) is as fine as the position stream."""
+        now = self.link.vehicle_time
+        if now is None or not self.commander.adapting:
+            return
+        reason = self.planner.tick(now)
+        if reason:
+            self.event("fallback", reason, speed=self.planner.target)
+            await self._send(self.planner.target, "fallback")
+
+    def _on_return_leg(self, current: int) -> bool:
+        """The mission's current item returns or lands: the survey part is over."""
+        items = self.raw_mission
+        return 0 <= current < len(items) and int(items[current].command) in (NAV_RETURN_TO_LAUNCH, NAV_LAND)
 
     async def _send(self, speed_target: float, why: str) -> float | None:
         """Send the target if the commander says so; returns the ack latency in seconds (None: not sent)."""
@@ -452,6 +543,9 @@ class Flight:
                 return None
             self.commander.acknowledged(speed)
             self.commands += 1
+            if why != "frame":
+                self.event("speed_sent", f"DO_CHANGE_SPEED {speed} m/s sent ({why}), acknowledged in "
+                                         f"{ack_s * 1000:.0f} ms", speed=speed)
             return ack_s
 
     async def _frame_loop(self) -> None:
@@ -462,11 +556,6 @@ class Flight:
             await self._process_available_frame(0.5)
             state = link.state
             now = link.vehicle_time
-            if now is not None and self.commander.adapting:
-                reason = self.planner.tick(now)
-                if reason:
-                    self.event("fallback", reason, speed=self.planner.target)
-                    await self._send(self.planner.target, "fallback")
             if self.latest.ended:
                 self.event("camera_ended", "the camera stopped for good: adapting is over, flying on at nominal")
                 self.planner.on_frame(now or 0.0, None, None, failure="camera ended")
@@ -480,12 +569,16 @@ class Flight:
                     return
                 continue
             lost_since = None
+            if state.reboots != self._reboots_handled:
+                if not await self._resume_after_reboot():
+                    return
+                continue
             # ends
             if self.commander.mission_finished:
                 if end_deadline is None:
                     end_deadline = time.monotonic() + config.end_timeout_s
-                    if config.auto_start and state.in_air and state.mode not in RETURN_MODES:
-                        await self._return_to_launch("mission finished")
+                    if config.auto_start and state.in_air and state.mode not in (*RETURN_MODES, MISSION_MODE):
+                        await self._return_to_launch("mission finished")  # it loiters at the last waypoint
                 if not state.in_air or not config.auto_start:
                     self._finish("mission complete", EXIT_OK)
                     return
@@ -494,11 +587,42 @@ class Flight:
                     return
             elif self.mission_started and state.mode in RETURN_MODES:
                 if not state.in_air:
-                    self._finish(f"the vehicle landed in {state.mode} before the mission's end", EXIT_ABORTED)
+                    why = f" ({self._rtl_reason})" if self._rtl_reason else ""
+                    self._finish(f"the vehicle returned and landed before the mission's end{why}", EXIT_ABORTED)
                     return
             elif self.mission_started and not state.in_air and not state.armed:
-                self._finish("the vehicle landed and disarmed before the mission's end", EXIT_ABORTED)
-                return
+                # Debounced: right after an autopilot restart the new heartbeat may come before the clock
+                # jump that tells it was a restart.
+                self._landed_since = self._landed_since or time.monotonic()
+                if time.monotonic() - self._landed_since > 2.0:
+                    self._finish("the vehicle landed and disarmed before the mission's end", EXIT_ABORTED)
+                    return
+            else:
+                self._landed_since = None
+
+    async def _resume_after_reboot(self) -> bool:
+        """The autopilot restarted (its clock went back): its mission and state are gone. Upload the mission
+        again and go on from the leg that was interrupted (--auto-start), or wait for the pilot."""
+        link = self.link
+        self._reboots_handled = link.state.reboots
+        if self.takeoff_t is not None and self._last_vehicle_t is not None:
+            self._elapsed_before_reboot += max(0.0, self._last_vehicle_t - self.takeoff_t)
+        self.takeoff_t = None
+        first_waypoint = min((seq for seq, *_ in self.waypoints if seq > 0), default=0)
+        resume_at = max(first_waypoint, self._last_mission_current - 1)
+        self.event("autopilot_restarted", f"the autopilot restarted mid-flight: uploading the mission again and "
+                                          f"resuming at item {resume_at}", resume_at=resume_at)
+        self.mission_started = False
+        self.commander = SpeedCommander(min_step_mps=self.limits.min_step_mps)
+        try:
+            await link.wait_ready()
+            await self._with_frames(link.upload_and_verify(self.raw_mission))
+        except (LinkError, CommandFailed) as exc:
+            self._finish(f"could not resume after the autopilot restarted: {exc}", EXIT_ABORTED)
+            return False
+        self.event("uploaded", "mission uploaded and verified again")
+        self._landed_since = None
+        return await self._start(resume_at)
 
     async def _wait_for_end(self) -> None:
         deadline = time.monotonic() + self.config.end_timeout_s
@@ -514,6 +638,7 @@ class Flight:
         if self._rtl_requested:
             return
         self._rtl_requested = True
+        self._rtl_reason = why
         self.event("rtl", f"return to launch: {why}")
         try:
             await self.link.return_to_launch()
@@ -524,8 +649,14 @@ class Flight:
 
     async def _process_available_frame(self, timeout_s: float) -> None:
         frame = await self.latest.next(timeout_s)
-        if frame is not None:
+        if frame is None:
+            return
+        try:
             await self._process(frame)
+        except Exception as exc:  # noqa: BLE001 - one bad frame must not end a flight in the air
+            log.debug("frame %s", frame.seq, exc_info=True)
+            self.event("error", f"frame {frame.seq} not processed: {type(exc).__name__}: {exc}", seq=frame.seq)
+            await self.latest.camera.ack(frame.seq)
 
     def _capture_time(self, frame: Frame) -> float | None:
         if frame.clock == "vehicle":
@@ -552,7 +683,7 @@ class Flight:
     async def _process(self, frame: Frame) -> None:
         link = self.link
         t = self._capture_time(frame)
-        tag = link.positions.at(t) if t is not None else None
+        tag = await link.position_at(t) if t is not None else None
         adapting = self.commander.adapting
         cr, cl, failure, infer_s = await self._infer(frame.image)
         G = law_speed = None
@@ -564,10 +695,13 @@ class Flight:
             G, law_speed, speed_cmd, fallback = decision.G, decision.law_speed, decision.target, decision.fallback
             if fallback:
                 self.event("fallback", f"frame {frame.seq}: {fallback}; nominal speed", seq=frame.seq)
-        elif failure is None and cr is not None:
+        elif failure is not None:
+            self.event("inference_error", f"frame {frame.seq}: {failure}", seq=frame.seq)
+        elif cr is not None:
             with contextlib.suppress(ValueError):
                 G = float(self.law.G(cr, cl))
         ack_s = await self._send(speed_cmd, "frame") if speed_cmd is not None else None
+        command_latency_ms = (time.monotonic() - frame.received) * 1000.0 if ack_s is not None else None
         await self.latest.camera.ack(frame.seq)
         latency_ms = (time.monotonic() - frame.received) * 1000.0
         self.frames += 1
@@ -582,6 +716,7 @@ class Flight:
             "law_speed": law_speed, "sent": ack_s is not None,
             "ack_ms": round(ack_s * 1000.0, 2) if ack_s is not None else None,
             "latency_ms": round(latency_ms, 2),
+            "command_latency_ms": round(command_latency_ms, 2) if command_latency_ms is not None else None,
             "mode": state.mode, "mission_current": state.mission_current, "adapting": adapting,
             "floor": self.planner.floor, "fallback": fallback or failure,
             "geotag": tag.source if tag else "none", "geotag_gap_s": round(tag.gap_s, 3) if tag else None,
@@ -608,12 +743,15 @@ class Flight:
         current = self.link.state.mission_current
         ahead = [(e, n) for seq, e, n in self.waypoints if seq >= current]
         remaining = remaining_path_m(here, ahead, 0, home=(0.0, 0.0))
-        verdict = budget_verdict(remaining_m=remaining, elapsed_s=now - self.takeoff_t, max_flight_time_s=max_s,
+        elapsed = self._elapsed_before_reboot + now - self.takeoff_t
+        verdict = budget_verdict(remaining_m=remaining, elapsed_s=elapsed, max_flight_time_s=max_s,
                                  low=self.limits.low, high=self.limits.high, margin=self.limits.budget_margin)
         if verdict.return_now:
             self.event("budget_rtl", f"{remaining:.0f} m left need {verdict.required_mps:.1f} m/s, more than "
                                      f"{self.limits.high} m/s: the flight-time budget forces a return")
-            asyncio.ensure_future(self._return_to_launch("flight-time budget"))
+            task = asyncio.ensure_future(self._return_to_launch("flight-time budget"))
+            self._background.add(task)
+            task.add_done_callback(self._background.discard)
             return
         if verdict.floor != self.planner.floor:
             if verdict.floor is not None and (self.planner.floor is None
@@ -625,8 +763,11 @@ class Flight:
                 self.planner.set_floor(None)
 
 
-WARNING_EVENTS = frozenset({"fallback", "speed_refused", "link_lost", "camera_lost", "vehicle_rebooted", "rtl",
-                            "budget_rtl", "start_failed", "rtl_refused", "log_error", "camera_ended"})
+WARNING_EVENTS = frozenset({
+    "fallback", "speed_refused", "error", "inference_error", "autopilot_restarted", "link_lost", "camera_lost",
+    "vehicle_rebooted", "rtl", "budget_rtl", "start_failed", "rtl_refused", "resume_failed", "log_error",
+    "camera_ended",
+})
 
 
 def _num(value: float) -> float | None:
@@ -637,6 +778,15 @@ def _item_dict(item) -> dict:
     return {name: _num(float(getattr(item, name))) for name in
             ("seq", "frame", "command", "current", "autocontinue", "param1", "param2", "param3", "param4",
              "x", "y", "z")}
+
+
+def _law_metadata(law, source: str) -> dict:
+    data = law.as_dict()
+    out = {**data.get("law", {}), "source": source}
+    for key in ("key_points", "calibration", "format_version"):
+        if key in data:
+            out[key] = data[key]
+    return out
 
 
 def _describe_segmenter(segmenter, model_path) -> dict:

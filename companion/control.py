@@ -148,6 +148,12 @@ class SpeedPlanner:
         self.stale = False
         self.target = self.clamped(self.limits.nominal)
 
+    def resume(self, t: float) -> None:
+        """Adaptation resumes after a pause (the pilot held, the mode changed): the law keeps its memory, the
+        frame watchdog starts counting again."""
+        self.last_good_t = t
+        self.stale = False
+
     def on_frame(self, t: float, cr: float | None, cl: float | None, *, failure: str | None = None,
                  infer_s: float | None = None) -> FrameDecision:
         """One frame's outcome: metrics, or the reason inference gave none."""
@@ -168,7 +174,9 @@ class SpeedPlanner:
         return FrameDecision(target=self.target, G=G, law_speed=law_speed, fallback=None)
 
     def _fall_back(self, reason: str) -> FrameDecision:
-        # The law's memory starts over from nominal: the next good frame adapts from there.
+        # The law's memory starts over from nominal: the next good frame adapts from there. Already at
+        # nominal, the frame watchdog has nothing more to say until a good frame comes.
+        self.stale = True
         self.law.reset()
         self.target = self.clamped(self.limits.nominal)
         return FrameDecision(target=self.target, G=None, law_speed=None, fallback=reason)
@@ -199,6 +207,7 @@ class SpeedCommander:
     mode: str | None = None
     mission_finished: bool = False
     acked_speed: float | None = None  # the cruise speed the autopilot confirmed, None when unknown
+    entered_mission: bool = False
     events: list[str] = field(default_factory=list)
 
     @property
@@ -215,7 +224,8 @@ class SpeedCommander:
         if self.mission_finished:
             return f"mode {mode} after the mission's end"
         if mode == MISSION_MODE:
-            return "AUTO.MISSION: adapting the speed" if previous is None or previous in ("READY", "TAKEOFF") \
+            first, self.entered_mission = not self.entered_mission, True
+            return "AUTO.MISSION: adapting the speed" if first \
                 else f"AUTO.MISSION again (from {previous}): re-sending the speed"
         if previous == MISSION_MODE:
             if mode in RETURN_MODES:

@@ -54,8 +54,8 @@ class LinkConfig:
     connect_timeout_s: float = 10.0
     ready_timeout_s: float = 30.0
     command_timeout_s: float = 5.0
-    mission_timeout_s: float = 30.0
-    position_rate_hz: float = 10.0
+    mission_timeout_s: float = 20.0  # per transfer (upload or download), tried up to 3 times
+    position_rate_hz: float = 20.0  # geotags and the frame watchdog's clock
 
 
 # --- pure parts -------------------------------------------------------------------------------------------
@@ -230,7 +230,8 @@ class VehicleState:
     last_reached: int = -1
     mission_state: int = 0  # MISSION_CURRENT.mission_state (MAVLink 2 extension; 5 = complete), 0 unknown
     reboots: int = 0
-    changed: asyncio.Event = field(default_factory=asyncio.Event)
+    version: int = 0  # bumped on every update
+    _waiters: list = field(default_factory=list, repr=False)
 
     @property
     def mission_finished(self) -> bool:
@@ -240,7 +241,21 @@ class VehicleState:
                 or self.mission_current >= self.mission_total)
 
     def touch(self) -> None:
-        self.changed.set()
+        self.version += 1
+        waiters, self._waiters = self._waiters, []
+        for fut in waiters:
+            if not fut.done():
+                fut.set_result(None)
+
+    async def next_change(self, timeout_s: float) -> bool:
+        """Wait until the next update (True) or the timeout (False). Any number of tasks may wait."""
+        fut = asyncio.get_running_loop().create_future()
+        self._waiters.append(fut)
+        try:
+            await asyncio.wait_for(fut, timeout_s)
+        except TimeoutError:
+            return False
+        return True
 
 
 def _route_mavsdk_logs() -> None:
@@ -321,6 +336,7 @@ class VehicleLink:
         self._watch(self._watch_stream(self.telemetry.subscribe_home(), self._on_home), "home")
         self._watch(self._watch_stream(self.telemetry.subscribe_health(), self._on_health), "health")
         self._watch(self._watch_stream(self.mission.subscribe_mission_progress(), self._on_progress), "progress")
+        self._watch(self._watch_stream(self.telemetry.subscribe_status_text(), self._on_status_text), "statustext")
         await self._request_rates()
 
     async def _request_rates(self) -> None:
@@ -415,6 +431,11 @@ class VehicleLink:
         self.state.global_position_ok = bool(health.is_global_position_ok)
         self.state.home_position_ok = bool(health.is_home_position_ok)
 
+    def _on_status_text(self, status) -> None:
+        # What the autopilot says (arming refused, failsafes, mission events) belongs in the flight log.
+        kind = getattr(getattr(status, "type", None), "name", "INFO")
+        self._on_event("vehicle", f"vehicle {kind.lower()}: {status.text}")
+
     def _on_progress(self, progress) -> None:
         self.state.mission_current, self.state.mission_total = int(progress.current), int(progress.total)
 
@@ -432,10 +453,23 @@ class VehicleLink:
             remaining = deadline - loop.time()
             if remaining <= 0:
                 return False
-            self.state.changed.clear()
-            with contextlib.suppress(TimeoutError):
-                await asyncio.wait_for(self.state.changed.wait(), min(remaining, 0.5))
+            await self.state.next_change(min(remaining, 0.5))
         return True
+
+    async def position_at(self, t: float, wait_s: float = 0.25) -> Geotag:
+        """The geotag for vehicle time t. When telemetry has not reached t yet, wait up to wait_s for it (a
+        lockstep simulator sends the pose of each frame right after the frame)."""
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + wait_s
+        while True:
+            latest = self.positions.latest
+            if latest is not None and latest.t >= t - 1e-6:
+                break
+            remaining = deadline - loop.time()
+            if remaining <= 0:
+                break
+            await self.state.next_change(remaining)
+        return self.positions.at(t)
 
     async def wait_ready(self) -> tuple[float, float, float]:
         """A global position fix, a home position and positions flowing; returns home (lat, lon, abs alt)."""
@@ -461,7 +495,8 @@ class VehicleLink:
         def callback(result, *rest):
             loop.call_soon_threadsafe(_settle, fut, (result, rest[:-1]))
 
-        getattr(plugin, f"{name}_async")(*args, callback)
+        # The C call only queues the request, but it takes MAVSDK's locks: keep it off the event loop.
+        await loop.run_in_executor(None, lambda: getattr(plugin, f"{name}_async")(*args, callback))
         try:
             result, data = await asyncio.wait_for(fut, timeout_s)
         except TimeoutError:
@@ -508,13 +543,26 @@ class VehicleLink:
         return await self._callback_call(self.mission._plugin, "download_mission",
                                          timeout_s=self.config.mission_timeout_s) or []
 
-    async def upload_and_verify(self, raw_items: list) -> None:
-        """Upload, download, compare: the vehicle flies exactly the mission we planned or we do not fly."""
-        await self.upload_mission(raw_items)
-        problems = mission_differences(raw_items, await self.download_mission())
-        if problems:
-            raise LinkError("the mission read back from the vehicle differs from the one sent: "
-                            + "; ".join(problems[:3]))
+    async def upload_and_verify(self, raw_items: list, *, attempts: int = 3) -> None:
+        """Upload, download, compare: the vehicle flies exactly the mission we planned or we do not fly.
+        A lossy link may fail a transfer: try again, a few times."""
+        for attempt in range(1, attempts + 1):
+            try:
+                await self.upload_mission(raw_items)
+                problems = mission_differences(raw_items, await self.download_mission())
+            except CommandFailed as exc:
+                if attempt == attempts:
+                    raise
+                self._on_event("upload_retry", f"mission transfer failed ({exc}); trying again")
+                with contextlib.suppress(Exception):
+                    await asyncio.wait_for(self.mission.cancel_mission_upload(), 2.0)
+                continue
+            if not problems:
+                return
+            if attempt == attempts:
+                raise LinkError("the mission read back from the vehicle differs from the one sent: "
+                                + "; ".join(problems[:3]))
+            self._on_event("upload_retry", f"mission read back differs ({problems[0]}); uploading again")
 
     async def close(self) -> None:
         tasks, self._tasks = self._tasks, []

@@ -41,6 +41,11 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
+def _legend(ax) -> None:
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
+
+
 def display_step(shape: Sequence[int]) -> int:
     return max(1, math.ceil(max(shape[:2]) / DISPLAY_PX))
 
@@ -138,7 +143,9 @@ def save_flight_figures(result, frames: list[dict] | None, out_dir: Path, *, tit
         fig, ax = plt.subplots(figsize=(6, 7))
         background = result.reference_rgb if result.reference_rgb is not None else result.mosaic_rgb
         step = display_step(background.shape)
-        sc = plot_path(ax, frames, grid, background[::step, ::step], title or "path")
+        background = background[::step, ::step].copy()
+        background[~result.region[::step, ::step]] = UNCOVERED_GREY
+        sc = plot_path(ax, frames, grid, background, title or "path")
         fig.colorbar(sc, ax=ax, shrink=0.7, label="commanded speed (m/s)")
         out["path"] = _save(fig, out_dir / "path.png")
     return out
@@ -189,7 +196,7 @@ def plot_iou_vs_speed(rows: Sequence[Mapping], path: Path) -> Path:
                     label=f"ideal: STC-PA {ideal_speed:g} m/s, no blur")
         ax.set_ylabel(f"IoU {cls}")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        _legend(ax)
     axes[-1].set_xlabel("nominal speed (m/s)")
     fig.suptitle("IoU of the rebuilt orthomosaic (mean and std over fields)")
     return _save(fig, path)
@@ -212,7 +219,7 @@ def plot_flight_time(rows: Sequence[Mapping], path: Path) -> Path:
     ax.set_xlabel("nominal speed (m/s)")
     ax.set_ylabel("flight time (s)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    _legend(ax)
     return _save(fig, path)
 
 
@@ -246,7 +253,7 @@ def plot_ssim_comparison(views: Sequence[FlightView], path: Path, *, title: str 
     hist_ax.set_xlim(-0.2, 1.0)
     hist_ax.set_xlabel("SSIM")
     hist_ax.set_ylabel("fraction of covered pixels")
-    hist_ax.legend(fontsize=8)
+    _legend(hist_ax)
     fig.suptitle(title)
     return _save(fig, path)
 
@@ -256,6 +263,8 @@ def plot_paths(views: Sequence[FlightView], path: Path, *, title: str = "") -> P
     plt = _pyplot()
     speeds = [f.get("speed_cmd") for v in views for f in v.frames if isinstance(f.get("speed_cmd"), int | float)]
     vmin, vmax = (min(speeds), max(speeds)) if speeds else (None, None)
+    if vmin is not None and vmax - vmin < 0.2:  # constant speed: a scale around it, one colour
+        vmin, vmax = vmin - 0.5, vmax + 0.5
     fig, axes = plt.subplots(1, len(views), figsize=(5 * len(views), 6.5), squeeze=False)
     sc = None
     for ax, view in zip(axes[0], views, strict=True):

@@ -205,34 +205,60 @@ class ScoreResult:
     problems: list[str] = field(default_factory=list)
 
 
-def flight_summary(flight) -> dict:
-    """Flight time and speeds from a flight log (companion.flight_log.FlightLog)."""
-    frames = [f for f in flight.frames if isinstance(f.get("t"), int | float)]
-    times = [float(f["t"]) for f in frames]
-    speeds = [float(f["speed"]) for f in frames if isinstance(f.get("speed"), int | float)]
-    cmds = [float(f["speed_cmd"]) for f in frames if isinstance(f.get("speed_cmd"), int | float)]
+def mission_window(flight) -> tuple[float, float] | None:
+    """(start, end) vehicle time of the survey from the companion's events: mission_start to
+    mission_finished (the end of the survey legs, before the return), or None when they are missing."""
     start = end = None
     for event in flight.events:
+        t = event.get("t")
+        if not isinstance(t, int | float):
+            continue
         kind = str(event.get("kind", ""))
-        if isinstance(event.get("t"), int | float):
-            if kind in ("mission_started", "mission_start") and start is None:
-                start = float(event["t"])
-            if kind in ("mission_finished", "mission_complete", "mission_end", "landed"):
-                end = float(event["t"])
-    if start is not None and end is not None and end > start:
-        flight_time, source = end - start, "events"
+        if kind in ("mission_start", "mission_started") and start is None:
+            start = float(t)
+        elif kind in ("mission_finished", "mission_complete") and start is not None and end is None:
+            end = float(t)
+    return (start, end) if start is not None and end is not None and end > start else None
+
+
+def mission_frames(flight) -> list[dict]:
+    """The frames taken during the survey (all frames when the log has no mission events)."""
+    window = mission_window(flight)
+    if window is None:
+        return list(flight.frames)
+    return [f for f in flight.frames if isinstance(f.get("t"), int | float) and window[0] <= f["t"] <= window[1]]
+
+
+def flight_summary(flight) -> dict:
+    """Flight time and speeds from a flight log (companion.flight_log.FlightLog). Flight time is the
+    survey's, mission start to finish; without those events, the span of the frames' times."""
+    window = mission_window(flight)
+    frames = mission_frames(flight)
+    times = [float(f["t"]) for f in flight.frames if isinstance(f.get("t"), int | float)]
+    speeds = [float(f["speed"]) for f in frames if isinstance(f.get("speed"), int | float)]
+    cmds = [float(f["speed_cmd"]) for f in frames if isinstance(f.get("speed_cmd"), int | float)]
+    if window is not None:
+        flight_time, source = window[1] - window[0], "events"
     elif len(times) >= 2:
         flight_time, source = max(times) - min(times), "frames"
     else:
         flight_time, source = None, None
+    law = flight.metadata.get("law")
+    # Did the vehicle fly what was commanded? Median |measured - commanded| over survey frames, comparing a
+    # frame's speed with the command after the frame before (turns slow the vehicle: the median ignores them).
+    errors = [abs(float(b["speed"]) - float(a["speed_cmd"])) for a, b in zip(frames, frames[1:], strict=False)
+              if isinstance(a.get("speed_cmd"), int | float) and isinstance(b.get("speed"), int | float)]
     return {
+        "speed_tracking_error_mps": float(np.median(errors)) if errors else None,
         "flight_time_s": flight_time,
         "flight_time_from": source,
         "frames": len(flight.frames),
+        "survey_frames": len(frames),
         "mean_speed_mps": float(np.mean(speeds)) if speeds else None,
         "mean_speed_cmd_mps": float(np.mean(cmds)) if cmds else None,
-        "law": (flight.metadata.get("law") or {}) if isinstance(flight.metadata.get("law"), dict)
-        else flight.metadata.get("law"),
+        "min_speed_cmd_mps": float(np.min(cmds)) if cmds else None,
+        "max_speed_cmd_mps": float(np.max(cmds)) if cmds else None,
+        "law": law if isinstance(law, dict | str) else None,
     }
 
 
@@ -341,6 +367,19 @@ def _json_default(value):
     raise TypeError(f"{type(value).__name__} is not JSON serialisable")
 
 
+def check_model_exists(model: Path | None) -> None:
+    """A UserError now, rather than after the stitching, when the model file is missing."""
+    try:
+        from companion.perception import DEFAULT_MODEL
+    except ImportError:
+        return  # load_segmenter says what is wrong
+    path = Path(model) if model is not None else DEFAULT_MODEL
+    if not path.is_file():
+        which = "the shipped model" if model is None else "model"
+        raise UserError(f"{which} {path} does not exist; pass --model NAME.onnx (written by `overfomo train`), "
+                        "or score a field without labels for coverage and SSIM only")
+
+
 def load_segmenter(model: Path | None):
     """The onboard model (companion.perception): the given file, or the shipped default."""
     try:
@@ -376,8 +415,9 @@ def run_score(run: ScoreRun, *, segmenter: SegmenterLike | None = None) -> dict:
     from ground_tools.stitch import read_mosaic, stitch_log, write_mosaic
 
     field_rasters = load_field_rasters(run.field_dir)
-    if segmenter is None and (field_rasters.labels_path or field_rasters.labels_png):
-        segmenter = load_segmenter(run.model)  # before the stitching, so a missing model fails fast
+    needs_model = segmenter is None and bool(field_rasters.labels_path or field_rasters.labels_png)
+    if needs_model:
+        check_model_exists(run.model)  # before the stitching, so a missing model fails fast
     problems: list[str] = []
     flight = None
     frames_used = None
@@ -399,6 +439,9 @@ def run_score(run: ScoreRun, *, segmenter: SegmenterLike | None = None) -> dict:
             flight = read_flight_log(log_folder)
     else:
         raise UserError(f"{source} does not exist")
+    _check_overlap(mosaic, field_bounds_in(field_rasters, mosaic.grid.crs), field_rasters)
+    if needs_model:
+        segmenter = load_segmenter(run.model)
     result = score_mosaic(mosaic, field_rasters, segmenter, with_ssim=run.ssim, progress=run.progress)
     problems += result.problems
     summary = dict(result.summary)
@@ -407,6 +450,11 @@ def run_score(run: ScoreRun, *, segmenter: SegmenterLike | None = None) -> dict:
     if flight is not None:
         summary["flight"] = flight_summary(flight)
         summary["frames_used"] = frames_used
+        tracking = summary["flight"]["speed_tracking_error_mps"]
+        if tracking is not None and tracking > 0.3:
+            problems.append(f"the vehicle did not fly the commanded speeds: median |measured - commanded| = "
+                            f"{tracking:.2f} m/s over the survey (a mission speed item overriding the "
+                            "companion's commands?)")
     summary["problems"] = problems
     run.out_dir.mkdir(parents=True, exist_ok=True)
     if source.is_dir():
@@ -415,7 +463,7 @@ def run_score(run: ScoreRun, *, segmenter: SegmenterLike | None = None) -> dict:
     if run.figures:
         from ground_tools.report import save_flight_figures
 
-        figures = save_flight_figures(result, flight.frames if flight else None, run.out_dir / "figures",
+        figures = save_flight_figures(result, mission_frames(flight) if flight else None, run.out_dir / "figures",
                                       title=run.title or field_rasters.name)
         summary["figures"] = {k: str(v) for k, v in figures.items()}
     write_json_atomic(run.out_dir / RESULT_FILE, summary)

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from pyproj import CRS
+from pyproj import CRS, Geod
 
 from mission.camera import CameraModel
 from mission.errors import UserError
@@ -33,7 +33,7 @@ from mission.geodesy import WGS84, raster_crs_for, transformer
 log = logging.getLogger(__name__)
 
 MAX_CANVAS_PIXELS = 600_000_000  # 24 km^2 at 2 cm: beyond this a geotag is almost surely wrong
-MIN_ALTITUDE_FRACTION = 0.5  # frames below half the survey altitude (take-off, landing) are left out
+ALTITUDE_TOLERANCE = 0.2  # frames more than 20 % off the survey altitude (take-off, landing, RTL) are left out
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -131,6 +131,22 @@ class MosaicCanvas:
     def covered(self) -> np.ndarray:
         return np.isfinite(self.best_distance_sq)
 
+    def trimmed(self) -> MosaicCanvas:
+        """This canvas cut to the bounding box of its covered pixels (whole pixels, so the grid stays snapped)."""
+        covered = self.covered
+        rows, cols = np.nonzero(covered.any(axis=1))[0], np.nonzero(covered.any(axis=0))[0]
+        if rows.size == 0:
+            return self
+        r0, r1, c0, c1 = int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
+        g = self.grid
+        grid = MosaicGrid(crs=g.crs, west=g.west + c0 * g.gsd_m, north=g.north - r0 * g.gsd_m, gsd_m=g.gsd_m,
+                          width=c1 - c0, height=r1 - r0)
+        out = MosaicCanvas.__new__(MosaicCanvas)
+        out.grid, out.black_is_nodata, out._ground_to_pixel = grid, self.black_is_nodata, grid.ground_to_pixel()
+        out.rgb = np.ascontiguousarray(self.rgb[r0:r1, c0:c1])
+        out.best_distance_sq = np.ascontiguousarray(self.best_distance_sq[r0:r1, c0:c1])
+        return out
+
     def add(self, image: np.ndarray, pose: FramePose) -> int:
         """Blend one frame in; returns how many mosaic pixels it now owns."""
         import cv2
@@ -179,16 +195,11 @@ class StitchResult:
         return self.canvas.grid
 
 
-_GEOD = None
+_GEOD = Geod(ellps="WGS84")
 
 
 def true_axes(lat: float, lon: float, to_crs) -> tuple[tuple[float, float], tuple[float, float]]:
     """CRS vectors of one true metre east and one true metre north at (lat, lon)."""
-    global _GEOD  # a stateless, immutable helper cached for speed, not configuration
-    if _GEOD is None:
-        from pyproj import Geod
-
-        _GEOD = Geod(ellps="WGS84")
     lon_e, lat_e, _ = _GEOD.fwd(lon, lat, 90.0, 1.0)
     lon_n, lat_n, _ = _GEOD.fwd(lon, lat, 0.0, 1.0)
     xs, ys = to_crs.transform([lon, lon_e, lon_n], [lat, lat_e, lat_n])
@@ -241,11 +252,12 @@ def stitch_log(
     *,
     grid: MosaicGrid | None = None,
     camera: CameraModel | None = None,
-    min_altitude_fraction: float = MIN_ALTITUDE_FRACTION,
+    altitude_tolerance: float = ALTITUDE_TOLERANCE,
     progress: bool = False,
 ) -> StitchResult:
-    """Stitch a flight log folder. Frames with a missing image or geotag, or taken below
-    `min_altitude_fraction` of the survey altitude, are left out and listed in `problems`."""
+    """Stitch a flight log folder. Frames with a missing image or geotag, or taken more than
+    `altitude_tolerance` (a fraction) above or below the survey altitude, are left out and listed in
+    `problems`. The grid is trimmed to the pixels the frames covered."""
     from tqdm import tqdm
 
     from companion.flight_log import read_flight_log
@@ -267,15 +279,15 @@ def stitch_log(
         pose = pose_of(record, camera, to_crs)
         if pose is None:
             no_geotag += 1
-        elif pose.gsd_m < min_altitude_fraction * camera.gsd_m:
+        elif abs(pose.gsd_m / camera.gsd_m - 1.0) > altitude_tolerance:
             low += 1
         else:
             usable.append((record, pose))
     if no_geotag:
         problems.append(f"{no_geotag} frame(s) without a geotag; left them out")
     if low:
-        problems.append(f"{low} frame(s) below {min_altitude_fraction:.0%} of the survey altitude "
-                        f"(take-off, landing); left them out")
+        problems.append(f"{low} frame(s) more than {altitude_tolerance:.0%} off the survey altitude of "
+                        f"{camera.altitude_m:g} m (take-off, landing, return); left them out")
     if not usable:
         raise UserError(f"no frame in {folder} was taken at survey altitude; nothing to stitch")
     if grid is None:
@@ -294,8 +306,9 @@ def stitch_log(
         problems.append(f"{unreadable} frame image(s) unreadable (damaged files?); left them out")
     if used == 0:
         raise UserError(f"none of the {len(records)} frame images in {folder} could be read")
-    for problem in problems:
-        log.warning("%s: %s", folder, problem)
+    for problem in problems:  # frames off the survey altitude are expected: every flight has a climb
+        log.log(logging.DEBUG if "survey altitude" in problem else logging.WARNING, "%s: %s", folder, problem)
+    canvas = canvas.trimmed()
     return StitchResult(canvas=canvas, frames_used=used, frames_total=len(flight.frames), problems=problems)
 
 

@@ -79,6 +79,6 @@ class CameraModel:
         }
 
     @classmethod
-    def from_dict(cls, data: dict) -> "CameraModel":
+    def from_dict(cls, data: dict) -> CameraModel:
         known = {k: data[k] for k in cls().as_dict() if k in data}
         return cls(**known)

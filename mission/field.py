@@ -42,7 +42,8 @@ class Field:
     def local_frame(self) -> LocalFrame:
         """The local east/north frame centred on the outline's centroid."""
         centroid = self.outline.centroid
-        return LocalFrame(float(centroid.y), float(centroid.x))
+        # longitudes past 180 belong to a field across the antimeridian
+        return LocalFrame(float(centroid.y), (float(centroid.x) + 180.0) % 360.0 - 180.0)
 
     def local_polygon(self) -> Polygon:
         """The outline (with holes) in local east/north metres."""
@@ -341,6 +342,8 @@ def polygon_from_rings(exterior: np.ndarray, holes: list[np.ndarray], *, source:
     if len(exterior) < 3:
         raise FieldError(f"{source}: the outline has fewer than 3 distinct points")
     holes = [h for h in holes if len(h) >= 3]
+    if np.ptp(exterior[:, 0]) > 180:  # a field across the antimeridian: make its longitudes contiguous
+        exterior, holes = _unwrap_lon(exterior), [_unwrap_lon(h) for h in holes]
     raw = Polygon(exterior, holes)
     if raw.is_valid and raw.area > 0:
         return shapely.normalize(raw)
@@ -351,6 +354,12 @@ def polygon_from_rings(exterior: np.ndarray, holes: list[np.ndarray], *, source:
         repaired = repaired.difference(_repair_ring(hole, source, "hole"))
     repaired = _largest_polygon(shapely.make_valid(repaired), source, original_area=outer.area)
     return shapely.normalize(repaired)
+
+
+def _unwrap_lon(ring: np.ndarray) -> np.ndarray:
+    out = ring.copy()
+    out[out[:, 0] < 0, 0] += 360.0
+    return out
 
 
 def _repair_ring(ring: np.ndarray, source: str, what: str) -> Polygon:
@@ -466,7 +475,8 @@ def read_labels(path: str | Path, shape: tuple[int, int] | None = None) -> np.nd
 
         try:
             with Image.open(path) as img:
-                arr = np.asarray(img.convert("RGB") if img.mode not in ("L", "P", "I") else img)
+                # grey levels are class ids; palette and colour images are WeedMap colours
+                arr = np.asarray(img if img.mode in ("L", "I", "I;16") else img.convert("RGB"))
         except (UnidentifiedImageError, OSError) as exc:
             raise FieldError(f"{path}: cannot read the label image: {exc}") from None
         labels = arr if arr.ndim == 2 else labels_from_colour(arr, source=str(path))

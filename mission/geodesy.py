@@ -39,6 +39,8 @@ class LocalFrame:
     _inverse: Transformer = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "lat0", float(self.lat0))
+        object.__setattr__(self, "lon0", float(self.lon0))
         check_lat_lon(self.lat0, self.lon0)
         local = CRS.from_proj4(
             f"+proj=tmerc +lat_0={self.lat0!r} +lon_0={self.lon0!r} +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m"

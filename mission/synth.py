@@ -14,6 +14,18 @@ drawing, no threads whose order matters):
 A smooth density map along the field's long axis makes bands of bare, sparse and lush vegetation (blended,
 with wavy borders) so that a survey that adapts its speed has something to adapt to. Weed and crop
 colours overlap on purpose: shape, texture and position, not one colour threshold, tell them apart.
+
+`write_synthetic_field` writes the field folder that the planner, the SITL bridge and the ground tools read
+(`mission.field.load_field_dir`):
+
+    field.geojson     the outline, a WGS84 Polygon in a FeatureCollection (the raster's edges)
+    orthomosaic.tif   RGB uint8, 3 bands, north-up in the UTM zone of the centre (`raster_crs_for`),
+                      pixel size = the GSD, deflate-compressed 512 px tiles
+    labels.tif        uint8, the same grid: 0 background, 1 crop, 2 weed
+    field.json        seed, size, GSD, origin, raster CRS and bounds, rows, zones, class fractions
+
+The grid is in UTM metres: ground distances differ from grid distances by the UTM scale factor (within
+0.04 % inside a zone), far below a pixel over a field.
 """
 
 from __future__ import annotations
@@ -55,16 +67,47 @@ class Zone:
 
 
 @dataclass(frozen=True, kw_only=True)
+class Tramlines:
+    """Tractor wheel tracks along the rows: pairs `gauge_m` apart, one pair every `spacing_m` across the
+    rows, one pair centred `offset_m` from the field centre, measured across the rows (towards the east
+    for north-south rows, the north for east-west rows). Unsown, compacted."""
+
+    spacing_m: float
+    offset_m: float
+    gauge_m: float = 1.8
+    tyre_m: float = 0.45
+
+
+def tram_weight(across_m: np.ndarray, tram: Tramlines) -> np.ndarray:
+    """1 on a wheel track, 0 off it, soft over a few centimetres; `across_m` is the distance across the
+    rows from the field centre."""
+    r = np.mod(np.asarray(across_m, np.float32) - np.float32(tram.offset_m) + np.float32(tram.spacing_m / 2),
+               np.float32(tram.spacing_m)) - np.float32(tram.spacing_m / 2)
+    to_track = np.abs(np.abs(r) - np.float32(tram.gauge_m / 2))
+    return np.float32(1.0) - _smoothstep(to_track, tram.tyre_m / 2 - 0.04, tram.tyre_m / 2 + 0.04)
+
+
+@dataclass(frozen=True, kw_only=True)
 class FieldLayout:
     """What `synthesize` decided beyond the pixels: rows and zones."""
 
     long_axis: str  # "north-south" or "east-west": the rows and the zone sequence run along it
     row_spacing_m: float
     row_angle_deg: float  # the rows' angle from the long axis, clockwise seen from above
+    row_bearing_deg: float  # the rows' compass bearing in the raster grid, [0, 180)
+    tramlines: Tramlines
     zones: tuple[Zone, ...]
 
     def to_json(self) -> dict:
         return asdict(self)
+
+    def zone_at(self, along_m: float) -> Zone:
+        """The zone at a distance along the long axis (from the north or west edge); borders blend, so
+        within a metre or so of one this names the nearer side."""
+        for zone in self.zones:
+            if along_m < zone.end_m:
+                return zone
+        return self.zones[-1]
 
 
 # ---------------------------------------------------------------------------------------------------- noise
@@ -94,6 +137,11 @@ def _value_noise(rng: np.random.Generator, height: int, width: int, scale_px: fl
     return big[offset:offset + height, offset:offset + width]
 
 
+def _smoothstep(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    t = np.clip((x - np.float32(lo)) * np.float32(1.0 / (hi - lo)), 0.0, 1.0)
+    return t * t * (np.float32(3.0) - np.float32(2.0) * t)
+
+
 def _hsv_to_rgb(hue_deg, sat, val) -> np.ndarray:
     """Vectorised HSV (degrees, 0-1, 0-1) -> RGB floats 0-255, shape (N, 3)."""
     import cv2
@@ -116,11 +164,11 @@ def plan_zones(rng: np.random.Generator, length_m: float) -> tuple[Zone, ...]:
         kinds.append(choices[int(rng.integers(len(choices)))])
     weights = rng.uniform(0.7, 1.3, n_bands)
     edges = np.concatenate([[0.0], np.cumsum(weights) / weights.sum() * length_m])
-    levels = {"bare": (0.04, 0.015), "sparse": (0.33, 0.05), "lush": (0.92, 0.05)}
+    levels = {"bare": (0.01, 0.06), "sparse": (0.25, 0.42), "lush": (0.82, 1.0)}  # density ranges
     zones = []
     for i, kind in enumerate(kinds):
-        mean, spread = levels[kind]
-        zones.append(Zone(kind=str(kind), density=float(np.clip(rng.normal(mean, spread), 0.01, 1.0)),
+        low, high = levels[kind]
+        zones.append(Zone(kind=str(kind), density=float(rng.uniform(low, high)),
                           start_m=float(edges[i]), end_m=float(edges[i + 1])))
     return tuple(zones)
 
@@ -338,10 +386,11 @@ def _draw_straw(p: _Painter, rng: np.random.Generator, n: int, height: int, widt
 
 
 
-def _soil(rng: np.random.Generator, h: int, w: int, gsd_m: float, row_normal, spacing_px: float,
-          shadow_dir: float):
+def _soil(rng: np.random.Generator, h: int, w: int, gsd_m: float, row_dir, row_normal, row_spacing_m: float,
+          tram: Tramlines, shadow_dir: float):
     """Soil colour = soil_rgb * A + tint_rgb * B, per pixel: multi-scale shading, hoed ridges between the
-    rows, clods lit from one side, wet patches, and a green-ish algae tint where the noise says so."""
+    rows, compacted wheel tracks with tread marks, clods lit from one side, wet patches, and a green-ish
+    algae tint where the noise says so."""
     import cv2
 
     m = 1.0 / gsd_m
@@ -349,12 +398,21 @@ def _soil(rng: np.random.Generator, h: int, w: int, gsd_m: float, row_normal, sp
     shade = np.ones((h, w), np.float32)
     for scale_m, amp in ((3.0, 0.10), (0.6, 0.06), (0.12, 0.06), (0.03, 0.05), (0.006, 0.05)):
         shade += np.float32(amp) * _value_noise(rng, h, w, scale_m * m)
-    across = (np.arange(w, dtype=np.float32)[None, :] * np.float32(row_normal[0])
-              + np.arange(h, dtype=np.float32)[:, None] * np.float32(row_normal[1]))
-    across *= np.float32(2 * np.pi / spacing_px)
-    across += np.float32(rng.uniform(0, 2 * np.pi))
-    shade += np.float32(0.035) * np.cos(across)
+    xs = (np.arange(w, dtype=np.float32) - np.float32(w / 2)) * np.float32(gsd_m)
+    ys = (np.arange(h, dtype=np.float32) - np.float32(h / 2)) * np.float32(gsd_m)
+    across = xs[None, :] * np.float32(row_normal[0]) + ys[:, None] * np.float32(row_normal[1])
+    ridges = np.cos(across * np.float32(2 * np.pi / row_spacing_m) + np.float32(rng.uniform(0, 2 * np.pi)))
+    shade += np.float32(0.035) * ridges
+    del ridges
+    track = tram_weight(across, tram)
     del across
+    along = xs[None, :] * np.float32(row_dir[0]) + ys[:, None] * np.float32(row_dir[1])
+    compacted = np.float32(0.97) + np.float32(0.05) * np.cos(along * np.float32(2 * np.pi / 0.22))
+    del along
+    compacted -= shade
+    compacted *= track
+    shade += np.float32(0.6) * compacted  # smoother, slightly darker, with tyre-lug stripes
+    del compacted, track
     n_clods = int(rng.poisson(rng.uniform(10, 35) * w * h * gsd_m**2))
     cx = rng.uniform(0, w, n_clods)
     cy = rng.uniform(0, h, n_clods)
@@ -373,8 +431,9 @@ def _soil(rng: np.random.Generator, h: int, w: int, gsd_m: float, row_normal, sp
     shade += cv2.GaussianBlur(clod, (0, 0), max(0.6, 0.004 * m))
     del clod
     wet = _value_noise(rng, h, w, 5.0 * m)
-    np.clip(wet, 0, None, out=wet)
-    shade -= np.float32(0.18) * wet
+    wet += np.float32(0.5) * _value_noise(rng, h, w, 1.5 * m)
+    wet = _smoothstep(wet, -0.3, 1.3)  # soft-edged damp patches
+    shade -= np.float32(0.2) * wet
     del wet
     tint = _value_noise(rng, h, w, 1.2 * m)
     tint -= np.float32(rng.uniform(0.6, 1.2))
@@ -482,6 +541,8 @@ def synthesize(seed: int, width_px: int, height_px: int, gsd_m: float
     # --- layout: rows and zones
     row_spacing_m = float(rng.uniform(0.45, 0.50))
     row_angle = float(np.clip(rng.normal(0, 1.5), -4, 4))
+    tram_spacing = float(rng.uniform(18.0, 24.0))
+    tram = Tramlines(spacing_m=tram_spacing, offset_m=float(rng.uniform(-tram_spacing / 2, tram_spacing / 2)))
     zones = plan_zones(rng, length_m)
     along_cells = np.arange(int(math.ceil(length_m / _DENSITY_CELL_M))) * _DENSITY_CELL_M + _DENSITY_CELL_M / 2
     across_cells = np.arange(int(math.ceil(breadth_m / _DENSITY_CELL_M))) * _DENSITY_CELL_M + _DENSITY_CELL_M / 2
@@ -497,8 +558,8 @@ def synthesize(seed: int, width_px: int, height_px: int, gsd_m: float
 
     # --- crop plant positions: along rows at ~19 cm, jittered, with misses and zone-dependent emergence
     alpha = math.radians(row_angle)
-    if vertical:
-        d = np.array([math.sin(alpha), math.cos(alpha)])
+    if vertical:  # d points along the rows in image coordinates (x east, y south)
+        d = np.array([-math.sin(alpha), math.cos(alpha)])
     else:
         d = np.array([math.cos(alpha), math.sin(alpha)])
     nrm = np.array([d[1], -d[0]])
@@ -514,10 +575,11 @@ def synthesize(seed: int, width_px: int, height_px: int, gsd_m: float
     py = (h / 2 + nrm[1] * oo + d[1] * tt).ravel()
     margin = 0.3 * m
     keep = (px > -margin) & (px < w + margin) & (py > -margin) & (py < h + margin)
-    px, py = px[keep], py[keep]
+    px, py, oo = px[keep], py[keep], oo.ravel()[keep]
     local = _lookup(dens, px, py, gsd_m, vertical)
     miss = float(rng.uniform(0.05, 0.15))
     present = rng.random(px.size) < (1.0 - miss) * (0.25 + 0.75 * local)
+    present &= tram_weight(oo * gsd_m, tram) < 0.3  # tramlines are not sown
     px, py, local = px[present], py[present], local[present]
     radius_m = np.clip((0.025 + 0.26 * local) * rng.lognormal(0.0, 0.22, px.size), 0.015, 0.32)
     n_leaves = np.clip(np.round(4 + 10 * (radius_m - 0.02) / 0.22 + rng.normal(0, 1.5, px.size)), 2, 16)
@@ -535,9 +597,12 @@ def synthesize(seed: int, width_px: int, height_px: int, gsd_m: float
     sx, sy = sx[keep], sy[keep]
     qx, qy = _poisson_points(rng, patch_rate, w, h, gsd_m)
     keep = rng.random(qx.size) < _lookup(patches, qx, qy, gsd_m, vertical) * (
-        0.4 + 0.6 * _lookup(dens, qx, qy, gsd_m, vertical))
+        0.25 + 0.75 * _lookup(dens, qx, qy, gsd_m, vertical))
     wx = np.concatenate([sx, qx[keep]])
     wy = np.concatenate([sy, qy[keep]])
+    on_track = tram_weight(((wx - w / 2) * nrm[0] + (wy - h / 2) * nrm[1]) * gsd_m, tram)
+    keep = rng.random(wx.size) >= 0.7 * on_track  # few weeds survive the wheels
+    wx, wy = wx[keep], wy[keep]
     weed_local = _lookup(dens, wx, wy, gsd_m, vertical)
     mix = rng.dirichlet([2.0, 2.0, 1.5])
     kind = rng.choice(3, size=wx.size, p=mix)  # 0 grass, 1 broadleaf, 2 narrow rosette
@@ -553,8 +618,8 @@ def synthesize(seed: int, width_px: int, height_px: int, gsd_m: float
     yellowish = rng.random(n_b) < 0.5
     b_hue = np.where(yellowish, rng.normal(80, 6, n_b), rng.normal(122, 7, n_b))
     b_sat = np.where(yellowish, rng.uniform(0.45, 0.8, n_b), rng.uniform(0.25, 0.6, n_b))
-    _draw_broadleaf(painter, rng, bx, by, rng.uniform(0.02, 0.07, n_b) * bg * m, b_hue, b_sat,
-                    rng.uniform(0.30, 0.66, n_b))
+    clump_m = np.clip(rng.lognormal(np.log(0.035), 0.45, n_b), 0.015, 0.15) * bg  # now and then a big one
+    _draw_broadleaf(painter, rng, bx, by, clump_m * m, b_hue, b_sat, rng.uniform(0.30, 0.66, n_b))
 
     _draw_rosettes(painter, rng, px, py, radius_m * m, crop_hue, crop_sat, crop_val, cls=CROP,
                    n_leaves=n_leaves, width_ratio=ratio, height_m=0.9 * radius_m, gsd_m=gsd_m, spiral=True)
@@ -576,13 +641,14 @@ def synthesize(seed: int, width_px: int, height_px: int, gsd_m: float
     labels = palette_cls[idx]
 
     shadow_dir = rng.uniform(0, 2 * np.pi)  # where shadows fall, seen from above
-    soil_a, soil_b, soil_rgb, tint_rgb = _soil(rng, h, w, gsd_m, nrm, spacing_px, shadow_dir)
+    soil_a, soil_b, soil_rgb, tint_rgb = _soil(rng, h, w, gsd_m, d, nrm, row_spacing_m, tram, shadow_dir)
     drawn = idx > 0
     light = _cast_shadow(rng, palette_height, idx, gsd_m, shadow_dir)
     light *= 1.0 + 0.07 * _value_noise(rng, h, w, 10.0 * m)  # cloud shade
     out = _compose(rng, idx, drawn, palette_rgb, soil_a, soil_b, soil_rgb, tint_rgb, light, gsd_m)
     layout = FieldLayout(long_axis="north-south" if vertical else "east-west", row_spacing_m=row_spacing_m,
-                         row_angle_deg=row_angle, zones=zones)
+                         row_angle_deg=row_angle, row_bearing_deg=(row_angle + (0.0 if vertical else 90.0)) % 180.0,
+                         tramlines=tram, zones=zones)
     return out, labels, layout
 
 

@@ -88,7 +88,7 @@ def load_mosaic(path: str | Path, *, target_gsd_m: float | None = None) -> Mosai
         width = max(1, int(round(image.shape[1] * factor)))
         height = max(1, int(round(image.shape[0] * factor)))
         reduced = cv2.resize(image, (width, height), interpolation=cv2.INTER_AREA)
-        transform = transform * Affine.scale(image.shape[1] / width, image.shape[0] / height)
+        transform = transform @ Affine.scale(image.shape[1] / width, image.shape[0] / height)
         image = reduced
     return Mosaic(image=image, transform=transform, crs=crs)
 
@@ -146,14 +146,38 @@ def render_frame(mosaic: np.ndarray, transform, crs: CRS, pose: CameraPose, came
     return frame
 
 
+def halve(mosaic: Mosaic) -> Mosaic:
+    """The mosaic at twice the GSD, by area averaging (corner-aligned, so the transform just scales)."""
+    import cv2
+    from affine import Affine
+
+    height, width = mosaic.image.shape[0] // 2, mosaic.image.shape[1] // 2
+    even = mosaic.image[: 2 * height, : 2 * width]
+    image = cv2.resize(even, (max(1, width), max(1, height)), interpolation=cv2.INTER_AREA)
+    return Mosaic(image=image, transform=mosaic.transform @ Affine.scale(2.0), crs=mosaic.crs)
+
+
 class CameraEmulator:
-    """A mosaic loaded once, with its CRS transformer: renders frames at poses."""
+    """A mosaic loaded once, with its CRS transformer: renders frames at poses. Above the camera's nominal
+    altitude the frame's GSD grows; frames then sample a copy of the mosaic reduced by powers of two (made
+    on first use) so that a high frame is area-averaged too, not aliased."""
 
     def __init__(self, mosaic: Mosaic, camera: CameraModel, *, exposure_s: float | None = None):
         self.mosaic = mosaic
         self.camera = camera
         self.exposure_s = exposure_s
         self._to_raster = Transformer.from_crs(WGS84, mosaic.crs, always_xy=True)
+        self._levels = [mosaic]
+
+    def level_for(self, alt: float) -> Mosaic:
+        """The coarsest reduction of the mosaic whose GSD is still at most the frame's at `alt`."""
+        frame_gsd = self.camera.gsd_m * max(alt, 1e-3) / self.camera.altitude_m
+        level = 0
+        while self.mosaic.gsd_m * 2 ** (level + 1) <= frame_gsd * 1.0001 and min(self._levels[level].image.shape[:2]) > 16:
+            if level + 1 == len(self._levels):
+                self._levels.append(halve(self._levels[level]))
+            level += 1
+        return self._levels[level]
 
     @classmethod
     def from_file(cls, path: str | Path, camera: CameraModel, *, exposure_s: float | None = None
@@ -161,5 +185,6 @@ class CameraEmulator:
         return cls(load_mosaic(path, target_gsd_m=camera.gsd_m), camera, exposure_s=exposure_s)
 
     def render(self, pose: CameraPose, *, blur: bool = True) -> np.ndarray:
-        return render_frame(self.mosaic.image, self.mosaic.transform, self.mosaic.crs, pose, self.camera,
+        mosaic = self.level_for(pose.alt)
+        return render_frame(mosaic.image, mosaic.transform, mosaic.crs, pose, self.camera,
                             blur=blur, exposure_s=self.exposure_s, to_raster=self._to_raster)

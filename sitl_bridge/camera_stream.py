@@ -96,11 +96,13 @@ class CameraStreamServer:
                 client.changed.clear()
                 await client.changed.wait()
 
+        tasks = [asyncio.ensure_future(one(c)) for c in clients]
         try:
-            await asyncio.wait_for(asyncio.gather(*(one(c) for c in clients)), timeout_s)
-            return True
-        except TimeoutError:
-            return False
+            _, pending = await asyncio.wait(tasks, timeout=timeout_s)
+            return not pending
+        finally:
+            for task in tasks:
+                task.cancel()
 
     async def close(self) -> None:
         if self._server is not None:

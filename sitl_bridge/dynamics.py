@@ -139,10 +139,11 @@ def _track_velocity(state: VehicleState, target_n: float, target_e: float, limit
     un, ue = en / error, ee / error
     along = an * un + ae * ue
     across = -an * ue + ae * un
-    if along > 0 and along * along / (2.0 * limits.jerk) >= error:
-        along = max(0.0, along - jerk_step)  # the speed still gained while ramping down fills the error
-    else:
-        along = min(limits.acc_hor, along + jerk_step)
+    # The most acceleration from which the jerk limit can still bring it to zero as the error closes:
+    # a = sqrt(2 j e). Follow that curve down, ramp up to it (or to the limit) at the jerk limit.
+    # (Planned with 80 % of the jerk and one step ahead, so the discrete ramp keeps up with the curve.)
+    ceiling = math.sqrt(2.0 * 0.8 * limits.jerk * max(0.0, error - max(0.0, along) * dt))
+    along = max(along - jerk_step, min(limits.acc_hor, along + jerk_step, ceiling))
     across = math.copysign(max(0.0, abs(across) - jerk_step), across)
     new_an, new_ae = along * un - across * ue, along * ue + across * un
     norm = math.hypot(new_an, new_ae)
@@ -152,9 +153,12 @@ def _track_velocity(state: VehicleState, target_n: float, target_e: float, limit
     new_ve = ve + 0.5 * (ae + new_ae) * dt
     if (target_n - new_vn) * un + (target_e - new_ve) * ue <= 0.0:
         return target_n, target_e, 0.0, 0.0  # reached: settle exactly instead of chattering
+    # Never faster than both the target and the speed before (acceleration left over from an earlier
+    # direction must not push the speed past what was asked for), nor than the limit.
     speed = math.hypot(new_vn, new_ve)
-    if speed > limits.vel_max:
-        new_vn, new_ve = new_vn * limits.vel_max / speed, new_ve * limits.vel_max / speed
+    cap = min(limits.vel_max, max(math.hypot(target_n, target_e), math.hypot(vn, ve)))
+    if speed > cap:
+        new_vn, new_ve = new_vn * cap / speed, new_ve * cap / speed
     return new_vn, new_ve, new_an, new_ae
 
 

@@ -36,6 +36,12 @@ TYPE_ALL = 255
 KNOWN_TYPES = (TYPE_MISSION, TYPE_FENCE, TYPE_RALLY)
 
 MAX_ITEMS = 10_000
+MISSION_INVALID_PARAM5_X = 9
+MISSION_INVALID_PARAM6_Y = 10
+MISSION_INVALID_PARAM7 = 11
+
+# MAV_FRAME values whose x / y are latitude / longitude.
+GLOBAL_FRAMES = (0, 3, 5, 6, 10, 11)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -104,6 +110,19 @@ def item_from_message(msg, mission_type: int) -> MissionItem:
     )
 
 
+def invalid_position(item: MissionItem) -> int | None:
+    """The MAV_MISSION_RESULT for a positional item with impossible coordinates, or None if usable."""
+    if item.frame not in GLOBAL_FRAMES or (item.x == 0 and item.y == 0):
+        return None  # not positional, or 'here'
+    if not -90.0 <= item.lat <= 90.0:
+        return MISSION_INVALID_PARAM5_X
+    if not -180.0 <= item.lon <= 180.0:
+        return MISSION_INVALID_PARAM6_Y
+    if not (math.isfinite(item.z) and -1000.0 < item.z < 10_000.0):
+        return MISSION_INVALID_PARAM7
+    return None
+
+
 @dataclass
 class _Upload:
     partner: tuple[int, int]
@@ -133,6 +152,10 @@ class MissionTransfer:
     @property
     def uploading(self) -> bool:
         return self._upload is not None
+
+    @property
+    def upload_partner(self) -> tuple[int, int] | None:
+        return self._upload.partner if self._upload is not None else None
 
     # -- helpers -------------------------------------------------------------------------------------------
     @staticmethod
@@ -226,7 +249,12 @@ class MissionTransfer:
         if seq != expected:
             self._upload = None
             return [self._ack(partner, MISSION_INVALID_SEQUENCE, mission_type)]
-        up.items.append(item_from_message(msg, mission_type))
+        item = item_from_message(msg, mission_type)
+        problem = invalid_position(item)
+        if problem is not None:
+            self._upload = None  # PX4 rejects the whole upload and keeps the old mission
+            return [self._ack(partner, problem, mission_type)]
+        up.items.append(item)
         up.retries = 0
         if len(up.items) < up.count:
             return [self._request(now)]

@@ -27,6 +27,9 @@ NAV_DELAY = 93
 DO_JUMP = 177
 DO_CHANGE_SPEED = 178
 
+MAX_RANGE_M = 20_000.0  # a target farther from home than this is refused
+MAX_ALT_M = 500.0  # nor above this (m above home)
+
 # MAV_FRAME values with altitudes above mean sea level (the others are treated as relative to home).
 AMSL_FRAMES = (0, 5)  # GLOBAL, GLOBAL_INT
 
@@ -136,6 +139,8 @@ class Navigator:
     mission_state: int = MISSION_STATE_NO_MISSION
     speed_override: float | None = None  # a DO_CHANGE_SPEED (command or mission item) in force
     events: list = field(default_factory=list)
+    takeoff_time: float | None = None  # simulated time of the last lift-off
+    flights: list[tuple[float, float]] = field(default_factory=list)  # (lift-off, touch-down) per flight
     _hold: _Target | None = None
     _takeoff_alt: float = 0.0
     _rtl_phase: str = ""
@@ -268,7 +273,13 @@ class Navigator:
         if not self.armed:
             self.events.append(Text(4, "Takeoff denied: disarm and arm first"))
             return DENIED
+        if state.alt > 0.5 and self._took_off:
+            self.events.append(Text(4, "Takeoff denied: already in air"))
+            return DENIED
         alt = alt_amsl - self.home_amsl if math.isfinite(alt_amsl) else self.params["MIS_TAKEOFF_ALT"]
+        if not 0 < alt < MAX_ALT_M:
+            self.events.append(Text(4, "Takeoff denied: altitude out of range"))
+            return DENIED
         self._takeoff_alt = max(1.0, alt)
         self._enter(FlightMode.TAKEOFF, state)
         return ACCEPTED
@@ -312,10 +323,22 @@ class Navigator:
         self._enter(FlightMode.LAND, state)
         return ACCEPTED
 
+    def _reachable(self, lat: float, lon: float) -> bool:
+        """WGS84 coordinates within MAX_RANGE_M of home (farther is a mistake, not a destination)."""
+        if not (math.isfinite(lat) and math.isfinite(lon) and -90 <= lat <= 90 and -180 <= lon <= 180):
+            return False
+        north, east = self.frame.wgs84_to_ned(lat, lon)
+        return bool(math.hypot(north - self.home_north, east - self.home_east) <= MAX_RANGE_M)
+
     def reposition(self, state: VehicleState, lat: float, lon: float, alt_amsl: float, speed: float) -> int:
         """DO_REPOSITION (MAVSDK goto_location): hold at a new point."""
         if not self.armed or state.on_ground:
             return DENIED
+        if not (math.isnan(lat) and math.isnan(lon)) and not self._reachable(lat, lon):
+            self.events.append(Text(4, "Reposition denied: target out of range"))
+            return DENIED
+        if not math.isnan(alt_amsl) and not -100 < alt_amsl - self.home_amsl < MAX_ALT_M:
+            return DENIED  # NaN keeps the altitude; anything else must be a sane one
         north, east = (state.north, state.east) if not (math.isfinite(lat) and math.isfinite(lon)) \
             else self.frame.wgs84_to_ned(lat, lon)
         alt = alt_amsl - self.home_amsl if math.isfinite(alt_amsl) else state.alt
@@ -327,6 +350,10 @@ class Navigator:
 
     def set_home(self, state: VehicleState, lat: float | None = None, lon: float | None = None,
                  alt_amsl: float | None = None) -> int:
+        if lat is not None and lon is not None and not self._reachable(lat, lon):
+            return DENIED
+        if alt_amsl is not None and not math.isfinite(alt_amsl):
+            alt_amsl = None
         if lat is None or lon is None:
             self.home_north, self.home_east = state.north, state.east
             self.home_amsl = self.home_amsl + state.alt if alt_amsl is None else alt_amsl
@@ -363,8 +390,9 @@ class Navigator:
         self._battery(state, battery_fraction)
         if not self.armed:
             return self._idle(state)
-        if state.alt > 0.3:
+        if state.alt > 0.3 and not self._took_off:
             self._took_off = True
+            self.takeoff_time = state.t
         if self._check_landed(state):
             return self._idle(state)
         prflt = self.params["COM_DISARM_PRFLT"]
@@ -398,6 +426,8 @@ class Navigator:
         if state.alt <= 0.0 and self._took_off and landing:
             if self._landed_at is None:
                 self._landed_at = state.t
+                if self.takeoff_time is not None:
+                    self.flights.append((self.takeoff_time, state.t))
                 self.events.append(Landed())
                 self.events.append(Text(6, "Landing detected"))
                 item = self._current_item()
@@ -491,7 +521,7 @@ class Navigator:
         self._set_current(self.current_seq + 1, announce=True)
 
     def _next_nav_turn_speed(self, state: VehicleState, index: int, here: tuple[float, float, float],
-                             came_from: tuple[float, float]) -> float:
+                             came_from: tuple[float, float], radius: float) -> float:
         """The speed allowed at waypoint `index` given the turn toward the next positional item."""
         for item in self.mission[index + 1:]:
             if item.command == DO_JUMP:
@@ -503,10 +533,16 @@ class Navigator:
             nxt = self._item_local(item, state)
             heading_in = math.atan2(here[1] - came_from[1], here[0] - came_from[0])
             heading_out = math.atan2(nxt[1] - here[1], nxt[0] - here[0])
-            if math.hypot(nxt[0] - here[0], nxt[1] - here[1]) < 0.1:
+            next_leg = math.hypot(nxt[0] - here[0], nxt[1] - here[1])
+            if next_leg < 0.1:
                 return 0.0
-            return corner_speed(wrap_pi(heading_out - heading_in), acc_hor=self.params["MPC_ACC_HOR"],
-                                acceptance_radius=self.params["NAV_ACC_RAD"], cruise=self.cruise_speed)
+            # As PX4: the turn's centripetal acceleration is MPC_XY_TRAJ_P of MPC_ACC_HOR (the jerk limit
+            # allows no instant line-to-arc transition), and the vehicle must still be able to stop
+            # within the next leg.
+            acc = self.params["MPC_ACC_HOR"]
+            turn = corner_speed(wrap_pi(heading_out - heading_in), acc_hor=self.params["MPC_XY_TRAJ_P"] * acc,
+                                acceptance_radius=radius, cruise=self.cruise_speed)
+            return min(turn, math.sqrt(2.0 * 0.5 * acc * next_leg))
         return 0.0
 
     def _previous_position(self, state: VehicleState) -> tuple[float, float] | None:
@@ -584,17 +620,13 @@ class Navigator:
             self._reached_current = True
             if not self._rtl_phase:
                 self._rtl_phase = "climb"
-            return self._fly_rtl_in_mission(state)
+            return self._fly_rtl(state)
         if command in (NAV_WAYPOINT, NAV_LOITER_TIME, NAV_LOITER_UNLIM):
             return self._fly_waypoint(item, state)
         if command < 100:
             self.events.append(Text(4, f"Mission item {item.seq}: command {command} not supported, skipped"))
         self._advance(state)  # DO_* / CONDITION_* items without an effect here: done at once
         return None
-
-    def _fly_rtl_in_mission(self, state: VehicleState) -> Setpoint:
-        setpoint = self._fly_rtl(state)
-        return setpoint
 
     def _fly_waypoint(self, item: MissionItem, state: VehicleState) -> Setpoint | None:
         north, east, alt = self._item_local(item, state)
@@ -626,11 +658,9 @@ class Navigator:
             return Setpoint(target_north=north, target_east=east, target_alt=alt, cruise_speed=self.cruise_speed,
                             yaw=yaw, **self._limits_kwargs())
         at_target = 0.0
-        if hold_s <= 0 and came_from is not None:
-            at_target = self._next_nav_turn_speed(state, self.current_seq, (north, east, alt), came_from)
-        elif hold_s <= 0:
+        if hold_s <= 0:
             at_target = self._next_nav_turn_speed(state, self.current_seq, (north, east, alt),
-                                                  (state.north, state.east))
+                                                  came_from or (state.north, state.east), radius)
         return Setpoint(target_north=north, target_east=east, target_alt=alt, cruise_speed=self.cruise_speed,
                         speed_at_target=at_target, acceptance_radius=radius, line_start=came_from, yaw=yaw,
                         **self._limits_kwargs())

@@ -28,6 +28,8 @@ PX4_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec(name="MPC_XY_CRUISE", default=5.0, minimum=0.5, maximum=20.0, doc="mission cruise speed, m/s"),
     ParamSpec(name="MPC_XY_VEL_MAX", default=12.0, minimum=0.5, maximum=20.0, doc="horizontal speed limit, m/s"),
     ParamSpec(name="MPC_ACC_HOR", default=3.0, minimum=0.5, maximum=15.0, doc="horizontal acceleration, m/s^2"),
+    ParamSpec(name="MPC_XY_TRAJ_P", default=0.5, minimum=0.1, maximum=1.0,
+              doc="share of MPC_ACC_HOR used as centripetal acceleration in corners"),
     ParamSpec(name="MPC_JERK_AUTO", default=4.0, minimum=0.5, maximum=80.0, doc="jerk limit in auto modes, m/s^3"),
     ParamSpec(name="MPC_Z_VEL_MAX_UP", default=3.0, minimum=0.5, maximum=8.0, doc="climb rate limit, m/s"),
     ParamSpec(name="MPC_Z_VEL_MAX_DN", default=1.5, minimum=0.5, maximum=4.0, doc="descent rate limit, m/s"),

@@ -4,6 +4,7 @@ steps of simulated time. Deterministic for a seed; no sockets and no clock.
 
 from __future__ import annotations
 
+import logging
 import math
 from dataclasses import dataclass, replace
 
@@ -13,6 +14,8 @@ from mission.geodesy import LocalFrame
 from sitl_bridge.dynamics import Environment, Limits, VehicleState, step
 from sitl_bridge.navigator import Navigator
 from sitl_bridge.params import ParamStore
+
+log = logging.getLogger(__name__)
 
 GPS_NOISE_TIME_CONSTANT_S = 10.0  # an EKF-smoothed GPS error wanders slowly
 
@@ -99,6 +102,12 @@ class SimVehicle:
         """One fixed step of simulated time."""
         dt = self.config.step_s
         setpoint = self.navigator.update(self.state, battery_fraction=self.battery_fraction)
+        if not all(math.isfinite(v) for v in (setpoint.target_north, setpoint.target_east, setpoint.target_alt,
+                                              setpoint.cruise_speed, setpoint.speed_at_target)):
+            # A target no finite arithmetic can reach (a request validated too little): hold instead.
+            log.warning("non-finite setpoint %s; holding position", setpoint)
+            setpoint = replace(setpoint, target_north=self.state.north, target_east=self.state.east,
+                               target_alt=self.state.alt, cruise_speed=0.0, speed_at_target=0.0, line_start=None)
         motors = self.navigator.armed
         if motors != self.state.motors_on:
             self.state = replace(self.state, motors_on=motors)

@@ -43,6 +43,11 @@ def test_raster_crs_is_utm_where_utm_exists():
     assert raster_crs_for(88.0, 10.0).to_epsg() is None  # beyond UTM: a local transverse Mercator
 
 
+def test_numpy_scalars_are_accepted_as_the_origin():
+    frame = LocalFrame(np.float64(50.6146), np.float32(6.9898))
+    assert frame.to_local(50.6146, frame.lon0) == pytest.approx((0.0, 0.0), abs=1e-6)
+
+
 def test_bad_coordinates_are_user_errors():
     with pytest.raises(UserError, match="latitude"):
         LocalFrame(95.0, 0.0)

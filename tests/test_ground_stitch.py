@@ -7,13 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from ground_fixtures import open_field, render_frame, synthetic_field, write_flight
+from ground_fixtures import synthetic_field, write_flight
 
 from companion.flight_log import FlightLogWriter
 from ground_tools.score import load_field_rasters, score_mosaic
 from ground_tools.stitch import (
     FramePose,
-    MosaicCanvas,
     MosaicGrid,
     footprint_corners,
     frame_to_ground,
@@ -36,6 +35,11 @@ def field(tmp_path_factory):
 @pytest.fixture(scope="module")
 def sharp_log(field, tmp_path_factory):
     return write_flight(tmp_path_factory.mktemp("flight") / "log", field, speed=2.0, blur=False)
+
+
+@pytest.fixture(scope="module")
+def cubic_log(field, tmp_path_factory):
+    return write_flight(tmp_path_factory.mktemp("flight") / "log", field, speed=2.0, blur=False, cubic=True)
 
 
 def run_cli(*args):
@@ -64,38 +68,45 @@ def test_grid_snaps_to_multiples_of_the_gsd():
     assert grid.bounds[2] >= 11.0 and grid.bounds[1] <= 20.0
 
 
-def test_a_flight_without_blur_rebuilds_the_orthomosaic(field, sharp_log, tmp_path):
-    result = stitch_log(sharp_log)
+def _score_log(log, field, tmp_path):
+    result = stitch_log(log)
     assert result.problems == [] and result.frames_used == result.frames_total
     path = write_mosaic(tmp_path / "mosaic.tif", result.canvas.rgb, result.canvas.covered, result.grid)
-    scored = score_mosaic(read_mosaic(path), load_field_rasters(field.folder), None)
+    return score_mosaic(read_mosaic(path), load_field_rasters(field.folder), None)
+
+
+def test_a_flight_without_blur_rebuilds_the_orthomosaic(field, cubic_log, tmp_path):
+    # Frames resampled bicubically from the orthomosaic (the emulator's geometry): the mosaic rebuilt from
+    # them must match the orthomosaic resampled straight onto the mosaic grid.
+    scored = _score_log(cubic_log, field, tmp_path)
     assert scored.summary["coverage"] > 0.99
     assert scored.summary["ssim_mean"] >= 0.99
     assert scored.summary["iou"] is None  # no model given: a partial result, said so
     assert any("IoU not computed" in p for p in scored.problems)
 
 
-def test_frames_at_any_heading_land_where_they_were_taken(field):
+def test_a_flight_through_the_bridge_camera_without_blur_rebuilds_the_orthomosaic(field, sharp_log, tmp_path):
+    # The bridge's emulator resamples bilinearly, which softens each frame a little more: SSIM ~0.988.
+    scored = _score_log(sharp_log, field, tmp_path)
+    assert scored.summary["coverage"] > 0.99
+    assert scored.summary["ssim_mean"] >= 0.98
+
+
+def test_motion_blur_lowers_the_ssim(field, tmp_path):
+    blurred = write_flight(tmp_path / "log", field, speed=5.0, blur=True, cubic=True)
+    assert _score_log(blurred, field, tmp_path).summary["ssim_mean"] < 0.95
+
+
+def test_frames_at_any_heading_land_where_they_were_taken(field, tmp_path):
+    # Three frames turned every which way over one spot (grid convergence is -1.5 deg here, in UTM 32N
+    # west of its central meridian): where they overlap, each must equal the field.
     t = field.transform
-    crs = field.crs
-    grid = MosaicGrid.covering(t.c, t.f - 16.0, t.c + 12.0, t.f, gsd_m=CAMERA.gsd_m, crs=crs)
-    canvas = MosaicCanvas(grid)
     centre = (t.c + 6.0, t.f - 8.0)
-    for yaw in (37.0, 200.0, 300.0):
-        pose = FramePose(east=centre[0], north=centre[1], yaw_deg=yaw, gsd_m=CAMERA.gsd_m)
-        canvas.add(render_frame(field, pose, CAMERA), pose)
-    # Three turned frames over one spot: the stitched pixels must equal the field there.
-    from rasterio.crs import CRS as RioCRS
-    from rasterio.warp import Resampling, reproject
-
-    ref = np.zeros((3, grid.height, grid.width), np.uint8)
-    reproject(np.moveaxis(field.rgb, -1, 0), ref, src_transform=t, src_crs=RioCRS.from_wkt(crs.to_wkt()),
-              dst_transform=grid.transform, dst_crs=RioCRS.from_wkt(crs.to_wkt()), resampling=Resampling.bilinear)
-    from ground_tools.metrics import ssim_map
-
-    covered = canvas.covered
-    assert 0.3 < covered.mean() < 0.6
-    assert ssim_map(np.moveaxis(ref, 0, -1), canvas.rgb, mask=covered).mean > 0.98
+    log = write_flight(tmp_path / "log", field, blur=False, poses=[(*centre, yaw) for yaw in (37.0, 200.0, 300.0)])
+    result = stitch_log(log)
+    path = write_mosaic(tmp_path / "m.tif", result.canvas.rgb, result.canvas.covered, result.grid)
+    scored = score_mosaic(read_mosaic(path), load_field_rasters(field.folder), None)
+    assert scored.summary["ssim_mean"] > 0.98
 
 
 def test_mosaic_geotiff_round_trip_keeps_grid_and_mask(sharp_log, tmp_path):
@@ -137,17 +148,18 @@ def test_missing_frames_and_a_truncated_last_line_are_read_around(sharp_log, tmp
 
 
 def test_low_frames_are_left_out(field, tmp_path):
-    to_wgs = transformer(field.crs, WGS84)
-    t = field.transform
+    from sitl_bridge.camera import CameraEmulator, CameraPose
+
+    emulator = CameraEmulator.from_file(field.folder / "orthomosaic.tif", CAMERA)
+    lon, lat = transformer(field.crs, WGS84).transform(field.transform.c + 6, field.transform.f - 8)
     with FlightLogWriter(tmp_path / "log", {"camera": CAMERA.as_dict()}) as writer:
-        for seq, alt in enumerate((2.0, 10.0)):  # one frame during the climb, one at survey altitude
-            pose = FramePose(east=t.c + 6, north=t.f - 8, yaw_deg=0.0, gsd_m=CAMERA.gsd_m * alt / 10.0)
-            lon, lat = to_wgs.transform(pose.east, pose.north)
+        for seq, alt in enumerate((2.0, 10.0, 30.0)):  # climbing, surveying, returning high
+            pose = CameraPose(lat=lat, lon=lon, alt=alt, yaw_deg=0.0)
             writer.write_frame({"seq": seq, "t": float(seq), "lat": lat, "lon": lon, "alt": alt, "yaw": 0.0},
-                               render_frame(field, pose, CAMERA))
+                               emulator.render(pose, blur=False))
     result = stitch_log(tmp_path / "log")
     assert result.frames_used == 1 and "survey altitude" in " ".join(result.problems)
-    assert abs(result.grid.width - 640) <= 2  # the grid holds the survey frame only
+    assert abs(result.grid.width - 640) <= 20  # the grid holds the survey frame only (turned 1.5 deg)
 
 
 @pytest.mark.parametrize("damage", ["no_frames", "no_geotags", "not_a_log"])
@@ -172,4 +184,3 @@ def test_frames_jsonl_written_by_the_fixture_matches_the_contract(sharp_log):
     first = json.loads((sharp_log / "frames.jsonl").read_text().splitlines()[0])
     for key in ("seq", "t", "lat", "lon", "alt", "yaw", "speed", "speed_cmd", "image"):
         assert key in first
-    assert open_field  # the fixtures module also loads fields written by others

@@ -161,3 +161,18 @@ def test_missing_or_bad_metadata_is_a_user_error(tiny_model, tmp_path):
     model.with_suffix(".json").write_text(json.dumps({"architecture": "unet-tiny"}))
     with pytest.raises(UserError, match="incomplete"):
         Segmenter.load(model)
+
+
+def test_metrics_at_the_onboard_resolution(tiny_model, tmp_path, frame):
+    import cv2
+
+    model = tmp_path / "half.onnx"
+    shutil.copy(tiny_model, model)
+    metadata = json.loads(tiny_model.with_suffix(".json").read_text())
+    metadata["onboard"] = {"metrics_scale": 0.5}
+    model.with_suffix(".json").write_text(json.dumps(metadata))
+    half, full = Segmenter.load(model), Segmenter.load(tiny_model)
+    small = cv2.resize(frame, (32, 24), interpolation=cv2.INTER_AREA)
+    assert half.metrics(frame) == pytest.approx(frame_metrics(full.probabilities(small)))
+    assert full.metrics(frame) == pytest.approx(frame_metrics(full.probabilities(frame)))
+    assert half.probabilities(frame).shape == (48, 64, 3)  # probabilities stay at full resolution

@@ -6,13 +6,14 @@ import json
 import subprocess
 import sys
 
+import cv2
 import numpy as np
 import pytest
 import rasterio
 
 from mission.errors import UserError
 from mission.geodesy import WGS84, LocalFrame, raster_crs_for, transformer
-from mission.synth import BACKGROUND, CROP, WEED, synthesize, write_synthetic_field
+from mission.synth import BACKGROUND, CROP, WEED, Tramlines, synthesize, tram_weight, write_synthetic_field
 
 GSD = 0.01
 
@@ -77,6 +78,16 @@ def test_rasters_are_utm_north_up_and_match_the_outline(written_field):
     assert {z["kind"] for z in meta["zones"]} == {"bare", "sparse", "lush"}
 
 
+def test_the_planner_loads_the_folder_with_the_right_area(written_field):
+    from mission.field import load_field_dir
+
+    folder = load_field_dir(written_field)
+    assert folder.orthomosaic == written_field / "orthomosaic.tif"
+    assert folder.labels == written_field / "labels.tif"
+    assert folder.field.area_m2 == pytest.approx(48.0, rel=2e-3)
+    assert folder.metadata["seed"] == 4
+
+
 def test_southern_hemisphere_field_is_georeferenced_too(tmp_path):
     out = write_synthetic_field(tmp_path / "cape", seed=2, size_m=(3.0, 2.0), origin=(-33.93, 18.42), gsd_m=0.02)
     with rasterio.open(out / "orthomosaic.tif") as ortho:
@@ -102,10 +113,55 @@ def test_zones_order_vegetation_lush_over_sparse_over_bare(field_12x16):
         band = labels[start:end]
         cover.setdefault(zone.kind, []).append(float(np.mean(band != BACKGROUND)))
     lush, sparse, bare = (np.mean(cover[k]) for k in ("lush", "sparse", "bare"))
+    for zone in layout.zones:
+        assert layout.zone_at((zone.start_m + zone.end_m) / 2) == zone
     assert lush > 0.35 and sparse > 0.05 and bare < 0.08
     assert lush > 1.4 * sparse and sparse > 2 * bare
     fractions = np.bincount(labels.ravel(), minlength=3) / labels.size
     assert fractions[CROP] > 0.05 and 0.003 < fractions[WEED] < fractions[CROP]
+
+
+def _row_alignment(mask: np.ndarray, bearing_deg: float) -> float:
+    """How peaky the crop pixels' histogram across rows is if the rows run at this bearing."""
+    y, x = np.nonzero(mask)
+    theta = np.radians(bearing_deg)
+    # u is constant along a line whose north end leans east by theta (y grows southwards)
+    u = x * np.cos(theta) + (y - mask.shape[0] / 2) * np.sin(theta)
+    hist = np.bincount(np.rint(u - u.min()).astype(np.int64))
+    return float(np.var(hist))
+
+
+@pytest.mark.parametrize("seed", [11, 12])
+def test_rows_run_at_the_reported_bearing(seed):
+    _, labels, layout = synthesize(seed, 600, 900, GSD)
+    crop = labels == CROP
+    angles = np.arange(-6.0, 6.01, 0.5)
+    best = angles[np.argmax([_row_alignment(crop, a) for a in angles])]
+    signed = layout.row_bearing_deg if layout.row_bearing_deg < 90 else layout.row_bearing_deg - 180
+    assert abs(signed) > 1.0  # these seeds lean enough for a wrong sign to fail
+    assert abs(best - signed) <= 0.75
+
+
+def test_tram_weight_marks_two_tyre_tracks_per_pair():
+    tram = Tramlines(spacing_m=20.0, offset_m=3.0, gauge_m=1.8, tyre_m=0.45)
+    on = tram_weight(np.array([3.0 - 0.9, 3.0 + 0.9, 23.0 + 0.9, -17.0 - 0.9, 3.0 + 0.9 + 0.15]), tram)
+    off = tram_weight(np.array([3.0, 3.0 + 0.9 + 0.3, 13.0, -7.0, 0.0]), tram)
+    assert np.all(on > 0.99) and np.all(off < 0.01)
+
+
+def test_tramlines_are_not_sown():
+    _, labels, layout = synthesize(21, 2400, 1200, 0.02)  # 48 x 24 m: rows east-west, a pair or two
+    assert layout.long_axis == "east-west"
+    alpha = np.radians(layout.row_angle_deg)  # clockwise: the east end of a row leans south
+    y, x = np.mgrid[0:labels.shape[0], 0:labels.shape[1]]
+    north = -(y - labels.shape[0] / 2) * 0.02
+    east = (x - labels.shape[1] / 2) * 0.02
+    across = north * np.cos(alpha) + east * np.sin(alpha)
+    on_track = tram_weight(across, layout.tramlines) > 0.99
+    off_track = tram_weight(across, layout.tramlines) < 0.01
+    assert on_track.mean() > 0.01
+    crop = labels == CROP
+    assert crop[on_track].mean() < 0.2 * crop[off_track].mean()
 
 
 def _best_threshold_iou(feature: np.ndarray, is_weed: np.ndarray) -> float:
@@ -128,9 +184,10 @@ def test_no_single_colour_threshold_finds_the_weeds(field_12x16):
     rgb, labels, _ = field_12x16
     r, g, b = (rgb[..., i].astype(np.float32) for i in range(3))
     is_weed = labels == WEED
-    assert is_weed.mean() > 0.01  # enough weed for the test to mean something
-    features = {"R": r, "G": g, "B": b, "ExG": 2 * g - r - b,
-                "hue-ish": (g - r) / (g + r + b + 1), "blue-ish": (b - r) / (g + r + b + 1)}
+    assert is_weed.mean() > 0.008  # enough weed for the test to mean something
+    hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV_FULL)
+    features = {"R": r, "G": g, "B": b, "ExG": 2 * g - r - b, "green share": (g - r) / (g + r + b + 1),
+                "blue share": (b - r) / (g + r + b + 1), "hue": hsv[..., 0], "saturation": hsv[..., 1]}
     for name, feature in features.items():
         assert _best_threshold_iou(feature.ravel(), is_weed.ravel()) < 0.5, name
     # even knowing which pixels are vegetation, one threshold does not split weed from crop
@@ -153,7 +210,7 @@ def test_library_rejects_bad_input(tmp_path):
 
 def test_empty_out_dir_is_accepted_and_missing_parents_are_made(tmp_path):
     (tmp_path / "empty").mkdir()
-    out = write_synthetic_field(tmp_path / "empty", seed=1, size_m=(1.0, 1.0))
+    out = write_synthetic_field(tmp_path / "empty", seed=1, size_m=(1.0, 1.0), progress=True)
     assert sorted(p.name for p in out.iterdir()) == ["field.geojson", "field.json", "labels.tif",
                                                      "orthomosaic.tif"]
     deep = write_synthetic_field(tmp_path / "new" / "deeper" / "f", seed=1, size_m=(1.0, 1.0))
@@ -172,7 +229,8 @@ def test_cli_synth_and_info(tmp_path):
     assert "200 x 250 px" in info.stdout and "crop" in info.stdout and "seed 9" in info.stdout
 
 
-@pytest.mark.parametrize("case", ["bad-size", "zero-size", "bad-origin", "non-empty", "unwritable", "neg-seed"])
+@pytest.mark.parametrize("case", ["bad-size", "zero-size", "bad-origin", "bad-gsd", "non-empty", "unwritable",
+                                  "neg-seed"])
 def test_cli_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path, case):
     target = tmp_path / "out"
     args = ["field", "synth", "--seed", "1", "--out", str(target), "--size", "3x3"]
@@ -182,6 +240,8 @@ def test_cli_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path, case):
         args[-1] = "0x3"
     elif case == "bad-origin":
         args += ["--origin", "50.6"]
+    elif case == "bad-gsd":
+        args += ["--gsd", "0"]
     elif case == "neg-seed":
         args[3] = "-4"
     elif case == "non-empty":

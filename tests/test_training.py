@@ -209,3 +209,23 @@ def test_cli_bad_input_exits_2_without_output(tmp_path, capsys):
     assert ">= 1000" in capsys.readouterr().err
     assert main(["train", "--export", str(tmp_path / "none.pt"), "--out", str(tmp_path / "m.onnx")]) == 2
     assert not (tmp_path / "m.onnx").exists() and not (tmp_path / "run").exists()
+
+
+def test_temperature_fit_is_stored_and_applied(toy_fields, tmp_path):
+    from companion.perception import Segmenter
+    from ground_tools.training.export import base_metadata, export_model_files
+    from ground_tools.training.temperature import cut_frames, fit_model_temperature, store_temperature
+
+    torch.manual_seed(1)
+    path = tmp_path / "m.onnx"
+    export_model_files(build_model("unet-tiny"), path, base_metadata("unet-tiny"), with_state_dict=False)
+    frames = cut_frames(load_sources([toy_fields]), frame_hw=(64, 96), max_frames=4)
+    assert len(frames) == 4 and frames[0][0].shape == (64, 96, 3)
+    segmenter = Segmenter.load(path)
+    fit = fit_model_temperature(segmenter, frames, blur_px=(1, 5))
+    assert fit.nll_after <= fit.nll_before + 1e-9  # the fit minimises the NLL, T = 1 is a candidate
+    store_temperature(path, fit, source="test")
+    reloaded = Segmenter.load(path)
+    assert reloaded.temperature == pytest.approx(fit.temperature) and fit.temperature != 1.0
+    metadata = json.loads(path.with_suffix(".json").read_text())
+    assert metadata["temperature_fit"]["blur_px"] == [1.0, 5.0]

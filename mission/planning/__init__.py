@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from shapely.geometry import Polygon
+from shapely.geometry import LineString, Polygon
 
 from mission.camera import CameraModel
 from mission.errors import MissionError
@@ -29,6 +29,7 @@ PLANNERS = ("stc", "boustrophedon")
 MIN_SWEPT_FRACTION = 0.995
 # Work budget (grid cells x candidate placements) for the search over headings and grid offsets.
 SEARCH_BUDGET_CELLS = 60_000
+DEFAULT_SPEED_MPS = 3.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -65,8 +66,16 @@ class CoveragePlan:
 
 
 def plan_coverage(field: Field, *, camera: CameraModel | None = None, planner: str = "stc",
-                  heading_deg: float | None = None, start: tuple[float, float] | None = None) -> CoveragePlan:
-    """Plan a coverage path over the field; `start` is (lat, lon) of the take-off point."""
+                  heading_deg: float | None = None, start: tuple[float, float] | None = None,
+                  nominal_speed_mps: float | None = None,
+                  search_budget_cells: int = SEARCH_BUDGET_CELLS) -> CoveragePlan:
+    """Plan a coverage path over the field; `start` is (lat, lon) of the take-off point.
+
+    Headings and grid placements are tried while (cells x tries) stays within `search_budget_cells`
+    (at least one try), so small fields get the best of many placements and large ones plan in linear time.
+    Among the placements of one heading the path with the shortest predicted flight time at
+    `nominal_speed_mps` (default 3 m/s) wins; among headings the one with the fewest turns.
+    """
     camera = camera or CameraModel()
     if planner not in PLANNERS:
         raise MissionError(f"unknown planner {planner!r}; choose one of {', '.join(PLANNERS)}")
@@ -81,25 +90,42 @@ def plan_coverage(field: Field, *, camera: CameraModel | None = None, planner: s
         start_en = np.array([float(east), float(north)])
     headings = [float(heading_deg) % 360.0] if heading_deg is not None else candidate_headings(local, spacing)
     cells = max(local.area / spacing**2, 1.0)
-    placements = _placements(spacing, max(1, int(SEARCH_BUDGET_CELLS / (cells * len(headings)))))
+    runs = max(1, int(search_budget_cells / cells))
+    headings = headings[:runs]
+    placements = _placements(spacing, max(1, runs // len(headings)))
+    if planner == "boustrophedon":  # no mega-cells: parity and tree membership change nothing
+        placements = list(dict.fromkeys((ou, ov, (0, 0), 1) for ou, ov, _, _ in placements))
+    # The heading with the fewest turns wins; for each heading, the placement that flies fastest.
+    speed = nominal_speed_mps if nominal_speed_mps is not None else DEFAULT_SPEED_MPS
     best = None
     for heading in headings:
-        for offset_u, offset_v, parity in placements:
+        best_here = None  # ((flawed, length), turns, path, swept)
+        for offset_u, offset_v, parity, min_free in placements:
             grid = build_grid(local, heading_deg=heading, spacing_m=spacing, offset_u=offset_u,
                               offset_v=offset_v, mega_parity=parity)
-            path = _plan_on_grid(grid, camera, planner, start_en)
+            path = _plan_on_grid(grid, camera, planner, start_en, min_free=min_free)
             if len(path) == 0:
                 continue
-            length = float(np.sum(np.hypot(*np.diff(path, axis=0).T))) if len(path) > 1 else 0.0
+            seconds = predict_flight_time(path, speed_mps=speed)
+            if best_here is not None and not best_here[0][0] and seconds >= best_here[0][1]:
+                continue  # cannot win: skip the exact sweep
             swept = swept_fraction(local, path, width_m=camera.footprint_width_m,
                                    length_m=camera.footprint_length_m)
-            key = (swept < MIN_SWEPT_FRACTION, count_turns(path), length)
-            if best is None or key < best[0]:
-                best = (key, heading, path, swept)
-    if best is None:
-        raise MissionError(f"field {field.name!r}: no lane fits inside it at {spacing:.2f} m spacing; "
-                           "lower the overlap or the altitude")
-    (_, turns, length), heading, path, swept = best
+            flawed = swept < MIN_SWEPT_FRACTION or bool(legs_outside(local, path))
+            if best_here is None or (flawed, seconds) < best_here[0]:
+                best_here = ((flawed, seconds), count_turns(path), path, swept)
+        if best_here is None:
+            continue
+        (flawed, seconds), turns, path, swept = best_here
+        key = (flawed, turns, seconds)
+        if best is None or key < best[0]:
+            best = (key, heading, path, swept)
+    if best is None:  # narrower than a lane spacing everywhere: one lane down the middle
+        heading, path = _single_lane(local)
+        swept = swept_fraction(local, path, width_m=camera.footprint_width_m, length_m=camera.footprint_length_m)
+        best = ((swept < MIN_SWEPT_FRACTION, 0, float(np.hypot(*(path[1] - path[0])))), heading, path, swept)
+    (_, turns, _), heading, path, swept = best
+    length = float(np.sum(np.hypot(*np.diff(path, axis=0).T))) if len(path) > 1 else 0.0
     outside = legs_outside(local, path)
     if swept < MIN_SWEPT_FRACTION:
         log.warning("field %r: the footprint sweeps only %.2f %% of the field", field.name, 100 * swept)
@@ -111,6 +137,21 @@ def plan_coverage(field: Field, *, camera: CameraModel | None = None, planner: s
         lanes=count_lanes(path, heading, spacing), turns=turns, length_m=length, swept_fraction=swept,
         legs_outside=outside,
     )
+
+
+def _single_lane(local: Polygon) -> tuple[float, np.ndarray]:
+    """The longest piece inside the field of the centre line of its minimum rotated rectangle."""
+    corners = np.asarray(local.minimum_rotated_rectangle.exterior.coords)[:4]
+    sides = np.hypot(*np.diff(corners[[0, 1, 2]], axis=0).T)
+    if sides[0] >= sides[1]:
+        a, b = (corners[0] + corners[3]) / 2, (corners[1] + corners[2]) / 2
+    else:
+        a, b = (corners[0] + corners[1]) / 2, (corners[3] + corners[2]) / 2
+    pieces = local.intersection(LineString([a, b]))
+    piece = max(getattr(pieces, "geoms", [pieces]), key=lambda g: g.length)
+    path = np.asarray(piece.coords)[[0, -1]]
+    d = path[1] - path[0]
+    return float(np.degrees(np.arctan2(d[0], d[1])) % 360.0), path
 
 
 def candidate_headings(local: Polygon, spacing: float, *, keep: int = 3) -> list[float]:
@@ -137,9 +178,12 @@ def candidate_headings(local: Polygon, spacing: float, *, keep: int = 3) -> list
     return chosen
 
 
-def _placements(spacing: float, budget: int) -> list[tuple[float, float, tuple[int, int]]]:
-    """Grid placements to try, best spread first: (offset along, offset across, mega-cell parity)."""
-    full = [(ou * spacing, ov * spacing, (pj, pi))
+def _placements(spacing: float, budget: int) -> list[tuple[float, float, tuple[int, int], int]]:
+    """Grid placements to try, best spread first: (offset along, offset across, mega-cell parity, the free
+    sub-cells a mega-cell needs to join the STC tree; more than 1 leaves half-free boundary mega-cells to
+    the neighbours' footprints, but gained under 0.5 % on the WeedMap fields at twice the search time, so
+    the search keeps 1). Boustrophedon ignores the last two."""
+    full = [(ou * spacing, ov * spacing, (pj, pi), 1)
             for ov in (0.0, 0.5, 0.25, 0.75) for ou in (0.0, 0.5) for pj in (0, 1) for pi in (0, 1)]
     if budget >= len(full):
         return full
@@ -147,7 +191,8 @@ def _placements(spacing: float, budget: int) -> list[tuple[float, float, tuple[i
     return picks[:budget]
 
 
-def _plan_on_grid(grid: CellGrid, camera: CameraModel, planner: str, start_en: np.ndarray | None) -> np.ndarray:
+def _plan_on_grid(grid: CellGrid, camera: CameraModel, planner: str, start_en: np.ndarray | None, *,
+                  min_free: int = 1) -> np.ndarray:
     """One plan on one grid: the walk, pruned and reconnected, as local (east, north) turning points."""
     if not grid.free.any():
         return np.zeros((0, 2))
@@ -157,7 +202,7 @@ def _plan_on_grid(grid: CellGrid, camera: CameraModel, planner: str, start_en: n
     start_uv = None if start_en is None else grid.local_to_uv(start_en)[0]
     walks: list[list[tuple[int, int]]] = []
     if planner == "stc":
-        east, north, labels = stc.spanning_tree(grid, checker)
+        east, north, labels = stc.spanning_tree(grid, checker, min_free=min_free)
         for component in range(int(labels.max()) + 1):
             cycle = stc.circumnavigate(grid, east, north, labels, component)
             pruner = pathops.Pruner(grid, raster, cycle, closed=True)
@@ -172,11 +217,10 @@ def _plan_on_grid(grid: CellGrid, camera: CameraModel, planner: str, start_en: n
         order = pathops.cut_corners(pruner, checker, order)
         walks.append([pruner.cells[k] for k in order])
     cells = _join_walks(walks)
-    cells = pathops.connect(grid, checker, cells)
-    if not cells:
+    points_uv = pathops.connect(grid, checker, cells)
+    if len(points_uv) == 0:
         return np.zeros((0, 2))
-    arr = np.asarray(cells)
-    path = pathops.merge_straight(grid.uv_to_local(grid.centres_uv(arr[:, 0], arr[:, 1])))
+    path = pathops.merge_straight(grid.uv_to_local(points_uv))
     if start_en is not None and len(path) > 1 and (
             np.hypot(*(path[-1] - start_en)) < np.hypot(*(path[0] - start_en))):
         path = path[::-1].copy()

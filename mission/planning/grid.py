@@ -13,8 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
-from shapely.geometry import LineString, Polygon
-from shapely.prepared import prep
+from shapely.geometry import Polygon
 
 # The coverage raster has this many pixels per sub-cell side.
 RASTER_PER_CELL = 4
@@ -109,9 +108,18 @@ class SegmentChecker:
 
     def __init__(self, grid: CellGrid):
         self._grid = grid
-        self._inside = prep(grid.field_uv.buffer(1e-6))
+        self._inside = grid.field_uv.buffer(1e-6)
+        shapely.prepare(self._inside)
         self.near_boundary = near_boundary_cells(grid)
         self._cache: dict[tuple[int, int, int, int], bool] = {}
+
+    def _segments_inside(self, a_rows, a_cols, b_rows, b_cols) -> np.ndarray:
+        g = self._grid
+        d = g.spacing_m
+        pa = np.column_stack([g.u0 + (np.asarray(a_cols) + 0.5) * d, g.v0 + (np.asarray(a_rows) + 0.5) * d])
+        pb = np.column_stack([g.u0 + (np.asarray(b_cols) + 0.5) * d, g.v0 + (np.asarray(b_rows) + 0.5) * d])
+        lines = shapely.linestrings(np.stack([pa, pb], axis=1))
+        return shapely.contains(self._inside, lines)
 
     def cells_ok(self, a: tuple[int, int], b: tuple[int, int]) -> bool:
         if (abs(a[0] - b[0]) <= 1 and abs(a[1] - b[1]) <= 1 and not self.near_boundary[a]
@@ -120,9 +128,18 @@ class SegmentChecker:
         key = (*a, *b) if a <= b else (*b, *a)
         ok = self._cache.get(key)
         if ok is None:
-            pts = self._grid.centres_uv(np.array([a[0], b[0]]), np.array([a[1], b[1]]))
-            ok = bool(self._inside.contains(LineString(pts)))
+            ok = bool(self._segments_inside([a[0]], [a[1]], [b[0]], [b[1]])[0])
             self._cache[key] = ok
+        return ok
+
+    def neighbour_moves_ok(self, a_rows, a_cols, b_rows, b_cols) -> np.ndarray:
+        """Vectorised cells_ok for many moves between neighbouring cells."""
+        free = self._grid.free
+        ok = free[a_rows, a_cols] & free[b_rows, b_cols]
+        near = self.near_boundary[a_rows, a_cols] | self.near_boundary[b_rows, b_cols]
+        check = np.nonzero(ok & near)[0]
+        if len(check):
+            ok[check] = self._segments_inside(a_rows[check], a_cols[check], b_rows[check], b_cols[check])
         return ok
 
     def moves_ok(self, cells: np.ndarray) -> np.ndarray:
@@ -132,8 +149,9 @@ class SegmentChecker:
         free = self._grid.free[a[:, 0], a[:, 1]] & self._grid.free[b[:, 0], b[:, 1]]
         step = np.max(np.abs(b - a), axis=1) <= 1
         ok = free & step & ~near
-        for k in np.nonzero(~ok)[0]:
-            ok[k] = self.cells_ok(tuple(a[k]), tuple(b[k]))
+        check = np.nonzero(~ok)[0]
+        if len(check):
+            ok[check] = self._segments_inside(a[check, 0], a[check, 1], b[check, 0], b[check, 1])
         return ok
 
 
@@ -211,9 +229,10 @@ class CoverageRaster:
 
     def removable(self, rows: np.ndarray, cols: np.ndarray, along: np.ndarray) -> np.ndarray:
         """Each cell on its own: could it go without leaving a field pixel unswept?"""
-        from scipy.ndimage import minimum_filter
+        import cv2
 
-        need = np.where(self.field_mask, self.counts, 1 << 20)
+        # the minimum count over each footprint (an erosion), sampled at the cell centres
+        need = np.where(self.field_mask, np.minimum(self.counts, 255), 255).astype(np.uint8)
         k, m = RASTER_PER_CELL, self.margin
         out = np.zeros(len(rows), dtype=bool)
         for flag in (True, False):
@@ -221,8 +240,8 @@ class CoverageRaster:
             if not sel.any():
                 continue
             hu, hv = self.half_along if flag else self.half_along[::-1]
-            # the minimum over the rectangle [c - h, c + h) in each axis, sampled at the cell centres
-            low = minimum_filter(need, size=(2 * hv, 2 * hu), origin=(0, 0), mode="constant", cval=1 << 20)
+            low = cv2.erode(need, np.ones((2 * hv, 2 * hu), np.uint8), anchor=(hu, hv),
+                            borderType=cv2.BORDER_CONSTANT, borderValue=255)
             cu, cv = m + k * cols[sel] + k // 2, m + k * rows[sel] + k // 2
             out[sel] = low[cv, cu] >= 2
         return out

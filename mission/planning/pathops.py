@@ -100,23 +100,25 @@ def open_cycle(pruner: Pruner, *, tries: int = 6) -> list[int]:
             else:
                 k += 1
         runs.sort(key=lambda r: -r[1])
-    best: tuple[int, int, int] | None = None  # (removed, start, direction)
+    best: list[int] | None = None  # the cells removed, in the order they went
     for start, length in runs[:tries]:
         for direction in (1, -1):
             order = [(start + t) % n if direction == 1 else (start + length - 1 - t) % n for t in range(length)]
             removed = pruner.remove_run(order)
             for k in order[:removed]:
                 pruner.restore(k)
-            if removed and (best is None or removed > best[0]):
-                best = (removed, start if direction == 1 else (start + length - removed) % n, direction)
+            if removed and (best is None or removed > len(best)):
+                best = order[:removed]
     if best is None:
         return list(range(n))
-    removed, start, _ = best
-    gone = [(start + t) % n for t in range(removed)]
-    done = pruner.remove_run(gone)
-    assert done == removed
-    after = (start + removed) % n
-    return [(after + t) % n for t in range(n - removed)]
+    done = pruner.remove_run(best)
+    assert done == len(best)
+    gone = set(best)
+    if len(gone) == n:
+        return []
+    # the removed cells are contiguous on the cycle: the open walk starts right after them
+    after = next((k + 1) % n for k in best if (k + 1) % n not in gone)
+    return [(after + t) % n for t in range(n - len(best))]
 
 
 def trim_ends(pruner: Pruner, order: list[int]) -> list[int]:
@@ -164,7 +166,7 @@ def cut_corners(pruner: Pruner, checker: SegmentChecker, order: list[int], *, ma
 
 
 def route(grid: CellGrid, checker: SegmentChecker, a: Cell, b: Cell) -> list[Cell] | None:
-    """The shortest 4-connected walk over free cells from a to b (both ends included), or None."""
+    """The shortest 8-connected walk over free cells from a to b (both ends included), or None."""
     free = grid.free
     prev: dict[Cell, Cell | None] = {a: None}
     queue = deque([a])
@@ -176,12 +178,53 @@ def route(grid: CellGrid, checker: SegmentChecker, a: Cell, b: Cell) -> list[Cel
                 path.append(prev[path[-1]])
             return path[::-1]
         j, i = c
-        for n in ((j + 1, i), (j - 1, i), (j, i + 1), (j, i - 1)):
+        for n in ((j + 1, i), (j - 1, i), (j, i + 1), (j, i - 1),
+                  (j + 1, i + 1), (j + 1, i - 1), (j - 1, i + 1), (j - 1, i - 1)):
             if (0 <= n[0] < grid.n_rows and 0 <= n[1] < grid.n_cols and free[n] and n not in prev
                     and checker.cells_ok(c, n)):
                 prev[n] = c
                 queue.append(n)
     return None
+
+
+def route_by_vertices(polygon, a: np.ndarray, b: np.ndarray, *, max_vertices: int = 400) -> np.ndarray | None:
+    """The shortest way from a to b inside the polygon through its vertices (a visibility graph), as the
+    points after a up to b; None when there is none."""
+    import heapq
+
+    from shapely.geometry import LineString
+    from shapely.prepared import prep
+
+    inside = prep(polygon.buffer(1e-6))
+    simple = polygon.simplify(0.05) if len(polygon.exterior.coords) > max_vertices else polygon
+    vertices = [np.asarray(r.coords)[:-1, :2] for r in [simple.exterior, *simple.interiors]]
+    nodes = np.vstack([a[None], b[None], *vertices])[: max_vertices + 2]
+    n = len(nodes)
+    dist = np.full(n, np.inf)
+    prev = np.full(n, -1)
+    dist[0] = 0.0
+    heap = [(0.0, 0)]
+    seen = np.zeros(n, dtype=bool)
+    while heap:
+        d, u = heapq.heappop(heap)
+        if seen[u]:
+            continue
+        seen[u] = True
+        if u == 1:
+            break
+        for v in range(n):
+            if seen[v] or v == u:
+                continue
+            nd = d + float(np.hypot(*(nodes[v] - nodes[u])))
+            if nd < dist[v] and inside.contains(LineString([nodes[u], nodes[v]])):
+                dist[v], prev[v] = nd, u
+                heapq.heappush(heap, (nd, v))
+    if not np.isfinite(dist[1]):
+        return None
+    chain = [1]
+    while chain[-1] != 0:
+        chain.append(int(prev[chain[-1]]))
+    return nodes[chain[::-1][1:]]
 
 
 def string_pull(checker: SegmentChecker, cells: list[Cell]) -> list[Cell]:
@@ -199,23 +242,39 @@ def string_pull(checker: SegmentChecker, cells: list[Cell]) -> list[Cell]:
     return out
 
 
-def connect(grid: CellGrid, checker: SegmentChecker, cells: list[Cell]) -> list[Cell]:
-    """Keep the free cells and join consecutive ones by a straight move inside the field, or a detour."""
+def connect(grid: CellGrid, checker: SegmentChecker, cells: list[Cell]) -> np.ndarray:
+    """Keep the free cells and join consecutive ones by a straight move inside the field, or a detour
+    (over free cells, else along the field's corners); the turning points in the grid frame (u, v)."""
     kept = [c for c in cells if grid.free[c]]
+    kept = [a for k, a in enumerate(kept) if k == 0 or a != kept[k - 1]]
+    if not kept:
+        return np.zeros((0, 2))
+
+    def centres(cs: list[Cell]) -> np.ndarray:
+        arr = np.asarray(cs, dtype=np.int64).reshape(-1, 2)
+        return grid.centres_uv(arr[:, 0], arr[:, 1])
+
     if len(kept) < 2:
-        return kept
+        return centres(kept)
     ok = checker.moves_ok(np.asarray(kept, dtype=np.int64))
-    out = [kept[0]]
-    for k in range(1, len(kept)):
-        a, b = kept[k - 1], kept[k]
-        if a == b:
-            continue
-        if not ok[k - 1]:
-            detour = route(grid, checker, a, b)
-            if detour is not None:  # None: a separate part of the field, joined as it is
-                out.extend(string_pull(checker, detour)[1:-1])
-        out.append(b)
-    return out
+    if ok.all():
+        return centres(kept)
+    out: list[np.ndarray] = []
+    last = 0
+    for k in np.nonzero(~ok)[0].tolist():
+        a, b = kept[k], kept[k + 1]
+        out.append(centres(kept[last:k + 1]))
+        detour = route(grid, checker, a, b)
+        if detour is not None:
+            out.append(centres(string_pull(checker, detour)[1:-1]))
+        else:  # a part of the field that only a thin neck joins: along its corners
+            pa, pb = centres([a, b])
+            via = route_by_vertices(grid.field_uv, pa, pb)
+            if via is not None:
+                out.append(via[:-1])
+        last = k + 1
+    out.append(centres(kept[last:]))
+    return np.vstack(out)
 
 
 def merge_straight(points: np.ndarray, *, tol: float = 1e-6) -> np.ndarray:

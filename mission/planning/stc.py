@@ -32,49 +32,42 @@ class _UnionFind:
         return True
 
 
-def mega_cells(grid: CellGrid) -> np.ndarray:
-    """(n_rows/2, n_cols/2) bool: mega-cells holding at least one free sub-cell."""
-    f = grid.free
-    return f[0::2, 0::2] | f[0::2, 1::2] | f[1::2, 0::2] | f[1::2, 1::2]
+def mega_cells(grid: CellGrid, *, min_free: int = 1) -> np.ndarray:
+    """(n_rows/2, n_cols/2) bool: mega-cells holding at least `min_free` free sub-cells."""
+    f = grid.free.astype(np.int8)
+    return (f[0::2, 0::2] + f[0::2, 1::2] + f[1::2, 0::2] + f[1::2, 1::2]) >= min_free
 
 
-def _crossable(grid: CellGrid, checker: SegmentChecker, a: tuple[int, int], b: tuple[int, int]) -> bool:
-    return bool(grid.free[a] and grid.free[b]) and checker.cells_ok(a, b)
-
-
-def spanning_tree(grid: CellGrid, checker: SegmentChecker) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def spanning_tree(grid: CellGrid, checker: SegmentChecker, *, min_free: int = 1,
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Tree edges over mega-cells: east[J, I] joins (J, I)-(J, I+1), north[J, I] joins (J, I)-(J+1, I);
     and the component label of every mega-cell (-1 outside), one per separate part of the field."""
-    mega = mega_cells(grid)
+    mega = mega_cells(grid, min_free=min_free)
     n_r, n_c = mega.shape
     # A mega-cell edge is usable when the walk can cross it between free sub-cells inside the field.
     east = np.zeros((n_r, n_c), dtype=bool)
-    north = np.zeros((n_r, n_c), dtype=bool)
     js, is_ = np.nonzero(mega[:, :-1] & mega[:, 1:])
-    for jm, im in zip(js.tolist(), is_.tolist(), strict=True):
-        j, i = 2 * jm, 2 * im
-        east[jm, im] = _crossable(grid, checker, (j, i + 1), (j, i + 2)) or _crossable(
-            grid, checker, (j + 1, i + 1), (j + 1, i + 2))
+    j, i = 2 * js, 2 * is_
+    east[js, is_] = (checker.neighbour_moves_ok(j, i + 1, j, i + 2)
+                     | checker.neighbour_moves_ok(j + 1, i + 1, j + 1, i + 2))
     js, is_ = np.nonzero(mega[:-1, :] & mega[1:, :])
-    candidates = []
-    for jm, im in zip(js.tolist(), is_.tolist(), strict=True):
-        j, i = 2 * jm, 2 * im
-        if _crossable(grid, checker, (j + 1, i), (j + 2, i)) or _crossable(grid, checker, (j + 1, i + 1),
-                                                                           (j + 2, i + 1)):
-            candidates.append((jm, im))
+    j, i = 2 * js, 2 * is_
+    ok = checker.neighbour_moves_ok(j + 1, i, j + 2, i) | checker.neighbour_moves_ok(j + 1, i + 1, j + 2, i + 1)
+    candidates = list(zip(js[ok].tolist(), is_[ok].tolist(), strict=True))
     # Every along-track edge joins a row's run; runs never form a cycle, so all are tree edges.
-    uf = _UnionFind(n_r * n_c)
-    for jm, im in zip(*np.nonzero(east), strict=True):
-        uf.union(int(jm) * n_c + int(im), int(jm) * n_c + int(im) + 1)
+    run_start = np.ones((n_r, n_c), dtype=bool)
+    run_start[:, 1:] = ~east[:, :-1]
+    run_id = np.cumsum(run_start.ravel()) - 1  # each mega-cell's along-track run
+    uf = _UnionFind(int(run_id[-1]) + 1)
     # Across-track edges, nearest the start of the rows first: one spine, long branches.
-    tree_north = np.zeros_like(north)
+    tree_north = np.zeros((n_r, n_c), dtype=bool)
     for jm, im in sorted(candidates, key=lambda c: (c[1], c[0])):
-        if uf.union(jm * n_c + im, (jm + 1) * n_c + im):
+        if uf.union(int(run_id[jm * n_c + im]), int(run_id[(jm + 1) * n_c + im])):
             tree_north[jm, im] = True
     labels = np.full((n_r, n_c), -1, dtype=np.int64)
     roots: dict[int, int] = {}
     for jm, im in zip(*np.nonzero(mega), strict=True):
-        root = uf.find(int(jm) * n_c + int(im))
+        root = uf.find(int(run_id[int(jm) * n_c + int(im)]))
         labels[jm, im] = roots.setdefault(root, len(roots))
     return east, tree_north, labels
 

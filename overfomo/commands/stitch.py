@@ -24,8 +24,9 @@ def register(subparsers) -> None:
     )
     parser.add_argument("log", type=Path, metavar="LOG", help="the flight log folder (from `overfomo fly --log`)")
     parser.add_argument("--out", type=Path, required=True, help="the mosaic GeoTIFF to write")
-    parser.add_argument("--min-altitude-fraction", type=float, default=0.5,
-                        help="leave out frames below this share of the survey altitude (default 0.5)")
+    parser.add_argument("--altitude-tolerance", type=float, default=0.2, metavar="FRACTION",
+                        help="leave out frames further than this fraction off the survey altitude "
+                             "(take-off, landing, return to launch; default 0.2)")
     parser.set_defaults(handler=run)
 
 
@@ -36,9 +37,9 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--out {args.out} is a folder; name the GeoTIFF to write")
     if args.out.suffix.lower() not in (".tif", ".tiff"):
         raise UserError(f"--out {args.out} should end in .tif (a GeoTIFF)")
-    if not 0 <= args.min_altitude_fraction <= 1:
-        raise UserError(f"--min-altitude-fraction must be in [0, 1], got {args.min_altitude_fraction}")
-    result = stitch_log(args.log, min_altitude_fraction=args.min_altitude_fraction, progress=True)
+    if not 0 <= args.altitude_tolerance <= 10:
+        raise UserError(f"--altitude-tolerance must be in [0, 10], got {args.altitude_tolerance}")
+    result = stitch_log(args.log, altitude_tolerance=args.altitude_tolerance, progress=True)
     grid = result.grid
     write_mosaic(args.out, result.canvas.rgb, result.canvas.covered, grid,
                  tags={"flight_log": args.log.resolve(), "frames_used": result.frames_used})

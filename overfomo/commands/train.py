@@ -64,7 +64,9 @@ def register(subparsers) -> None:
             "orthomosaic folders (composite-png/RGB.png + groundtruth/), WeedMap tile folders (tile/RGB or\n"
             "tile/R,G,B + groundtruth/), or folders of those; --synthetic SEEDS writes synthetic fields into\n"
             "OUT/data first. Validation: --val-data fields, else the last --val-fraction of each field's rows.\n\n"
-            "Export only: overfomo train --export OUT/best.pt --out model.onnx"
+            "Export only: overfomo train --export OUT/best.pt --out model.onnx\n"
+            "Temperature scaling of an exported model on held-out fields (frames blurred by 1-11 px), written\n"
+            "into its NAME.json: overfomo train --fit-temperature model.onnx --synthetic 1900-1901"
         ),
     )
     parser.add_argument("--data", type=Path, action="append", default=[], metavar="DIR",
@@ -75,10 +77,12 @@ def register(subparsers) -> None:
                         help="synthetic field size in metres (default 30x40)")
     parser.add_argument("--synthetic-gsd", type=float, default=CAMERA_GSD_M, metavar="M",
                         help=f"synthetic field GSD, m/px (default {CAMERA_GSD_M}: the camera's)")
-    parser.add_argument("--out", type=Path, required=True, metavar="DIR",
+    parser.add_argument("--out", type=Path, metavar="DIR",
                         help="run folder (checkpoints, history, exported model); with --export: the .onnx file")
     parser.add_argument("--export", type=Path, metavar="CKPT",
                         help="only export this checkpoint to --out (NAME.onnx + NAME.json + NAME.pt)")
+    parser.add_argument("--fit-temperature", type=Path, metavar="MODEL",
+                        help="only fit MODEL.onnx's temperature on --data / --synthetic fields (not trained on)")
     parser.add_argument("--architecture", default=DEFAULT_ARCHITECTURE, choices=architecture_names())
     parser.add_argument("--epochs", type=_positive_int, default=20)
     parser.add_argument("--steps-per-epoch", type=_positive_int, default=100)
@@ -120,6 +124,10 @@ def run(args) -> int:
     from ground_tools.training.train import TrainConfig, export_checkpoint, train
 
     command = "overfomo " + shlex.join(sys.argv[1:]) if sys.argv and "overfomo" in sys.argv[0] else ""
+    if args.fit_temperature:
+        return _fit_temperature(args, command)
+    if args.out is None:
+        raise UserError("--out is required: the run folder (or, with --export, the .onnx file to write)")
     if args.export:
         if args.out.suffix != ".onnx":
             raise UserError(f"with --export, --out is the model file and must end in .onnx, got {args.out}")
@@ -149,4 +157,34 @@ def run(args) -> int:
     result = train(config, progress=not args.no_progress)
     for path in result["paths"].values():
         print(path)
+    return 0
+
+
+def _synthetic_rasters(seeds: list[int], size: tuple[float, float], gsd_m: float):
+    from ground_tools.training.data import LabelledRaster
+    from mission.synth import synthesize
+
+    rasters = []
+    for seed in seeds:
+        image, labels, _ = synthesize(seed, round(size[0] / gsd_m), round(size[1] / gsd_m), gsd_m)
+        rasters.append(LabelledRaster(field=f"synthetic-{seed}", name="orthomosaic", image=image, labels=labels))
+    return rasters
+
+
+def _fit_temperature(args, command: str) -> int:
+    from companion.perception import Segmenter
+    from ground_tools.training.data import load_sources
+    from ground_tools.training.temperature import cut_frames, fit_model_temperature, store_temperature
+    from overfomo.commands.field import parse_size
+
+    segmenter = Segmenter.load(args.fit_temperature)  # checks the model before any long work
+    rasters = load_sources(list(args.data)) if args.data else []
+    if args.synthetic:
+        rasters += _synthetic_rasters(parse_seeds(args.synthetic), parse_size(args.synthetic_size), args.synthetic_gsd)
+    if not rasters:
+        raise UserError("--fit-temperature needs held-out fields: --data DIR and/or --synthetic SEEDS")
+    fit = fit_model_temperature(segmenter, cut_frames(rasters), seed=args.seed)
+    store_temperature(args.fit_temperature, fit, source=command or "fit_model_temperature")
+    print(f"temperature {fit.temperature:.4f}: ECE {fit.ece_before:.4f} -> {fit.ece_after:.4f} "
+          f"on {fit.frames} frames x {len(fit.blur_px)} blur lengths ({fit.pixels} pixels)")
     return 0

@@ -1,0 +1,215 @@
+"""Small field folders and helpers for the SITL bridge tests (imported by tests/test_sitl_*.py)."""
+
+from __future__ import annotations
+
+import json
+import socket
+from pathlib import Path
+
+import numpy as np
+
+ORIGIN = (50.6146, 9.0)  # on UTM zone 32's central meridian: grid north = true north there
+
+
+def free_port(kind: int = socket.SOCK_DGRAM) -> int:
+    with socket.socket(socket.AF_INET, kind) as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+def write_field(folder: Path, *, size_m=(12.0, 16.0), gsd_m=0.02, origin=ORIGIN, seed=0,
+                image: np.ndarray | None = None) -> Path:
+    """A field folder: a rectangle outline centred on `origin` and an RGB GeoTIFF of smooth random
+    texture (or `image`) at `gsd_m`, north-up in the origin's UTM zone."""
+    import cv2
+    import rasterio
+    from affine import Affine
+
+    from mission.geodesy import WGS84, raster_crs_for, transformer
+
+    folder.mkdir(parents=True, exist_ok=True)
+    crs = raster_crs_for(*origin)
+    to_utm = transformer(WGS84, crs)
+    cx, cy = to_utm.transform(origin[1], origin[0])
+    width_px, height_px = int(round(size_m[0] / gsd_m)), int(round(size_m[1] / gsd_m))
+    if image is None:
+        rng = np.random.default_rng(seed)
+        small = rng.integers(0, 256, (height_px // 8 + 2, width_px // 8 + 2, 3), dtype=np.uint8)
+        image = cv2.resize(small, (width_px, height_px), interpolation=cv2.INTER_CUBIC)
+    height_px, width_px = image.shape[:2]
+    left, top = cx - width_px * gsd_m / 2, cy + height_px * gsd_m / 2
+    transform = Affine(gsd_m, 0, left, 0, -gsd_m, top)
+    with rasterio.open(folder / "orthomosaic.tif", "w", driver="GTiff", width=width_px, height=height_px,
+                       count=3, dtype="uint8", crs=crs.to_wkt(), transform=transform) as dst:
+        dst.write(np.moveaxis(image, -1, 0))
+    to_wgs = transformer(crs, WGS84)
+    corners = [(left, top), (left + width_px * gsd_m, top), (left + width_px * gsd_m, top - height_px * gsd_m),
+               (left, top - height_px * gsd_m)]
+    ring = [list(to_wgs.transform(x, y)) for x, y in corners]
+    ring.append(ring[0])
+    outline = {"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [ring]}}]}
+    (folder / "field.geojson").write_text(json.dumps(outline))
+    return folder
+
+
+# ------------------------------------------------------------------------------------------- a pymavlink GCS
+
+
+class Gcs:
+    """A minimal ground station on pymavlink: listens on udpin://127.0.0.1:PORT (where the bridge sends)."""
+
+    def __init__(self, port: int, *, source_system: int = 255, source_component: int = 190, signing_key=None):
+        import os
+
+        os.environ["MAVLINK20"] = "1"
+        from pymavlink import mavutil
+
+        self.conn = mavutil.mavlink_connection(f"udpin:127.0.0.1:{port}", source_system=source_system,
+                                               source_component=source_component, dialect="common")
+        self.mav = self.conn.mav
+        if signing_key is not None:
+            self.conn.setup_signing(signing_key, sign_outgoing=True)
+
+    def close(self) -> None:
+        self.conn.close()
+
+    def wait(self, kind, timeout: float = 5.0, condition=None):
+        """The next message of `kind` (a name or a list) that meets `condition`, or None after `timeout`."""
+        import time
+
+        deadline = time.monotonic() + timeout
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                return None
+            msg = self.conn.recv_match(type=kind, blocking=True, timeout=min(left, 0.2))
+            if msg is not None and (condition is None or condition(msg)):
+                return msg
+
+    def wait_heartbeat(self, timeout: float = 10.0):
+        msg = self.wait("HEARTBEAT", timeout)
+        assert msg is not None, "no heartbeat from the bridge"
+        return msg
+
+    def command(self, command: int, *params: float, timeout: float = 3.0):
+        """COMMAND_LONG, retried until its COMMAND_ACK; returns the ack."""
+        import time
+
+        values = list(params) + [0.0] * (7 - len(params))
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            self.mav.command_long_send(1, 1, command, 0, *values)
+            ack = self.wait("COMMAND_ACK", 0.5, lambda m: m.command == command)
+            if ack is not None:
+                return ack
+        raise AssertionError(f"no COMMAND_ACK for command {command}")
+
+    def set_mode(self, main: int, sub: int = 0):
+        return self.command(176, 1, main, sub)
+
+    def upload(self, items: list[dict], *, timeout: float = 60.0, mission_type: int = 0) -> int:
+        """Upload MISSION_ITEM_INT field dicts; answers the vehicle's requests; returns the ACK's type."""
+        import time
+
+        deadline = time.monotonic() + timeout
+        self.mav.mission_count_send(1, 1, len(items), mission_type)
+        last_count_sent = time.monotonic()
+        while time.monotonic() < deadline:
+            msg = self.wait(["MISSION_REQUEST_INT", "MISSION_REQUEST", "MISSION_ACK"], 0.5)
+            if msg is None:
+                if time.monotonic() - last_count_sent > 1.0:  # nothing heard: maybe the count got lost
+                    self.mav.mission_count_send(1, 1, len(items), mission_type)
+                    last_count_sent = time.monotonic()
+                continue
+            if msg.get_type() == "MISSION_ACK":
+                return msg.type
+            last_count_sent = time.monotonic()
+            item = items[msg.seq]
+            self.mav.mission_item_int_send(1, 1, msg.seq, item["frame"], item["command"], 0,
+                                           item.get("autocontinue", 1), item.get("param1", 0.0),
+                                           item.get("param2", 0.0), item.get("param3", 0.0),
+                                           item.get("param4", 0.0), item["x"], item["y"], item["z"], mission_type)
+        raise AssertionError("mission upload timed out")
+
+    def download(self, *, timeout: float = 60.0, retry_s: float = 0.1, mission_type: int = 0) -> list:
+        """Download the mission, re-requesting what does not arrive; returns MISSION_ITEM_INT messages."""
+        import time
+
+        deadline = time.monotonic() + timeout
+        count = None
+        while count is None and time.monotonic() < deadline:
+            self.mav.mission_request_list_send(1, 1, mission_type)
+            msg = self.wait("MISSION_COUNT", retry_s * 3)
+            count = msg.count if msg is not None else None
+        items: dict[int, object] = {}
+        while count is not None and len(items) < count and time.monotonic() < deadline:
+            seq = len(items)
+            self.mav.mission_request_int_send(1, 1, seq, mission_type)
+            msg = self.wait("MISSION_ITEM_INT", retry_s, lambda m, seq=seq: m.seq == seq)
+            if msg is not None:
+                items[seq] = msg
+        assert count is not None and len(items) == count, "mission download timed out"
+        self.mav.mission_ack_send(1, 1, 0, mission_type)
+        return [items[i] for i in range(count)]
+
+
+def waypoint(frame_lat_lon, seq: int, *, command: int = 16, alt: float = 10.0, **params) -> dict:
+    lat, lon = frame_lat_lon
+    return {"seq": seq, "frame": 6, "command": command, "x": int(round(lat * 1e7)), "y": int(round(lon * 1e7)),
+            "z": alt, "param4": float("nan"), **params}
+
+
+class CameraClient:
+    """A blocking camera-stream client in a thread: collects frames and acks each (after `ack_delay_s`)."""
+
+    def __init__(self, url: str, *, ack: bool = True, ack_delay_s: float = 0.0, keep_images: bool = False):
+        import threading
+
+        from mission.frame_stream import parse_tcp_url
+
+        host, port = parse_tcp_url(url)
+        self.sock = socket.create_connection((host, port), timeout=10)
+        self.ack, self.ack_delay_s, self.keep_images = ack, ack_delay_s, keep_images
+        self.headers: list[dict] = []
+        self.images: list[np.ndarray] = []
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def _read(self, n: int) -> bytes:
+        data = b""
+        while len(data) < n:
+            chunk = self.sock.recv(n - len(data))
+            if not chunk:
+                raise EOFError
+            data += chunk
+        return data
+
+    def _run(self) -> None:
+        import struct
+        import time
+
+        from mission.frame_stream import FRAME_MAGIC, decode_header, decode_image, encode_ack
+
+        try:
+            while True:
+                assert self._read(4) == FRAME_MAGIC
+                header = decode_header(self._read(struct.unpack("<I", self._read(4))[0]))
+                payload = self._read(struct.unpack("<I", self._read(4))[0])
+                if self.keep_images:
+                    self.images.append(decode_image(header, payload))
+                self.headers.append(header)
+                if self.ack:
+                    if self.ack_delay_s:
+                        time.sleep(self.ack_delay_s)
+                    self.sock.sendall(encode_ack(header["seq"]))
+        except (EOFError, OSError):
+            pass
+
+    def close(self) -> None:
+        try:
+            self.sock.shutdown(socket.SHUT_RDWR)
+        except OSError:
+            pass
+        self.sock.close()
+        self._thread.join(5)

@@ -1,0 +1,206 @@
+"""The simulated multicopter without sockets: dynamics step, navigator, mission flight, determinism."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from sitl_bridge import navigator as nav
+from sitl_bridge.dynamics import Environment, Limits, Setpoint, VehicleState, corner_speed, step
+from sitl_bridge.mission import MissionItem
+from sitl_bridge.params import ParamStore
+from sitl_bridge.vehicle import SimVehicle, VehicleConfig
+
+HOME = (50.6146, 9.0)
+
+
+def make_vehicle(**overrides) -> SimVehicle:
+    params = ParamStore(overrides=overrides.pop("params", None))
+    return SimVehicle(VehicleConfig(home_lat=HOME[0], home_lon=HOME[1], **overrides), params)
+
+
+def item_at(vehicle: SimVehicle, seq: int, north: float, east: float, *, command: int = nav.NAV_WAYPOINT,
+            alt: float = 10.0, **params) -> MissionItem:
+    lat, lon = vehicle.frame.ned_to_wgs84(north, east)
+    fields = {"param4": math.nan} | params
+    return MissionItem(seq=seq, frame=6, command=command, x=int(round(lat * 1e7)), y=int(round(lon * 1e7)),
+                       z=alt, **fields)
+
+
+def lawnmower(vehicle: SimVehicle, *, length: float = 30.0, lanes: int = 3, spacing: float = 2.67,
+              speed: float = 4.0) -> list[MissionItem]:
+    items = [MissionItem(seq=0, frame=2, command=nav.DO_CHANGE_SPEED, param1=1, param2=speed, param3=-1)]
+    for lane in range(lanes):
+        ends = (0.0, length) if lane % 2 == 0 else (length, 0.0)
+        for north in ends:
+            items.append(item_at(vehicle, len(items), north, lane * spacing))
+    items.append(MissionItem(seq=len(items), frame=2, command=nav.NAV_RETURN_TO_LAUNCH))
+    return items
+
+
+def fly_until(vehicle: SimVehicle, condition, limit_s: float = 300.0) -> list:
+    events = []
+    while not condition(vehicle):
+        assert vehicle.t < limit_s, "the flight did not finish in time"
+        vehicle.advance()
+        events.extend(vehicle.navigator.events)
+        vehicle.navigator.events.clear()
+    return events
+
+
+def straight_leg_vehicle(speed: float, **params) -> SimVehicle:
+    vehicle = make_vehicle(params=params)
+    vehicle.navigator.set_mission([item_at(vehicle, 0, 0, 0), item_at(vehicle, 1, 500.0, 0.0)])
+    vehicle.run_until(1.5)
+    assert vehicle.navigator.arm(vehicle.state, has_fix=vehicle.has_fix) == nav.ACCEPTED
+    assert vehicle.navigator.mission_start(vehicle.state) == nav.ACCEPTED
+    assert vehicle.navigator.change_speed(1, speed) == nav.ACCEPTED
+    fly_until(vehicle, lambda v: v.navigator.current_seq == 1 and v.state.north > 20.0)
+    fly_until(vehicle, lambda v: abs(v.state.ground_speed - speed) < 1e-6, limit_s=vehicle.t + 10)
+    return vehicle
+
+
+def test_speed_settles_on_a_new_target_within_3_s_without_exceeding_the_limit():
+    vehicle = straight_leg_vehicle(3.0)
+    assert vehicle.navigator.mode == nav.FlightMode.MISSION
+    assert vehicle.navigator.change_speed(1, 5.0) == nav.ACCEPTED
+    start, speeds = vehicle.t, []
+    while vehicle.t < start + 6.0:
+        vehicle.advance()
+        speeds.append((vehicle.t - start, vehicle.state.ground_speed))
+    limit = vehicle.params["MPC_XY_VEL_MAX"]
+    assert max(s for _, s in speeds) <= min(limit, 5.0) + 1e-9
+    settled = [t for t, s in speeds if abs(s - 5.0) > 0.1]
+    assert settled and max(settled) <= 3.0, f"still off by > 0.1 m/s at t = {max(settled):.2f} s"
+    # The change took time: the acceleration is bounded (3 m/s^2) and so is the jerk.
+    assert speeds[int(0.2 / vehicle.config.step_s)][1] < 3.2
+
+
+def test_commanded_speed_is_clamped_to_mpc_xy_vel_max():
+    vehicle = straight_leg_vehicle(3.0, MPC_XY_VEL_MAX=4.0)
+    vehicle.navigator.change_speed(1, 9.0)
+    peak = 0.0
+    for _ in range(400):
+        vehicle.advance()
+        peak = max(peak, vehicle.state.ground_speed)
+    assert peak == pytest.approx(4.0, abs=1e-6)
+
+
+def test_corner_speed_falls_with_the_turn_angle():
+    speeds = [corner_speed(math.radians(a), acc_hor=3.0, acceptance_radius=2.0, cruise=8.0)
+              for a in (0, 30, 60, 90, 135, 180)]
+    assert speeds[0] == 8.0 and speeds[-1] == 0.0
+    assert all(a > b for a, b in zip(speeds, speeds[1:], strict=False))
+    assert speeds[3] == pytest.approx(math.sqrt(3.0 * 2.0))  # 90 deg: arc radius = acceptance radius
+
+
+def test_step_is_pure_and_limits_acceleration_and_jerk():
+    state = VehicleState(motors_on=True, alt=10.0)
+    sp = Setpoint(target_north=100.0, target_east=0.0, target_alt=10.0, cruise_speed=5.0)
+    limits, env = Limits(), Environment()
+    previous = state
+    accel_prev = 0.0
+    for _ in range(200):
+        nxt = step(previous, sp, limits, env, 0.02)
+        accel = (nxt.speed - previous.speed) / 0.02
+        assert accel <= limits.acc_hor + 1e-6
+        assert abs(accel - accel_prev) / 0.02 <= limits.jerk * 1.5 + 1e-6, "jerk limit"
+        previous, accel_prev = nxt, accel
+    assert step(state, sp, limits, env, 0.02) == step(state, sp, limits, env, 0.02)
+    assert state.speed == 0.0  # the input was not changed
+
+
+def test_lawnmower_mission_flies_every_waypoint_returns_and_disarms():
+    vehicle = make_vehicle()
+    items = lawnmower(vehicle)
+    navigator = vehicle.navigator
+    navigator.set_mission(items)
+    assert navigator.arm(vehicle.state, has_fix=False) == nav.DENIED  # no position fix at boot
+    vehicle.run_until(1.5)
+    assert navigator.arm(vehicle.state, has_fix=vehicle.has_fix) == nav.ACCEPTED
+    assert navigator.mission_start(vehicle.state) == nav.ACCEPTED
+    closest = {item.seq: math.inf for item in items if item.command == nav.NAV_WAYPOINT}
+    events = []
+    max_speed = 0.0
+    while navigator.armed or vehicle.t < 5:
+        assert vehicle.t < 200
+        vehicle.advance()
+        events.extend(navigator.events)
+        navigator.events.clear()
+        max_speed = max(max_speed, vehicle.state.ground_speed)
+        if vehicle.state.alt > 5 and navigator.mode == nav.FlightMode.MISSION:
+            assert navigator.disarm(vehicle.state) == nav.DENIED or not navigator.armed
+        for seq in closest:
+            n, e, _ = navigator._item_local(items[seq], vehicle.state)
+            closest[seq] = min(closest[seq], math.hypot(n - vehicle.state.north, e - vehicle.state.east))
+    reached = [e.seq for e in events if isinstance(e, nav.ItemReached)]
+    assert reached == list(range(len(items)))
+    assert all(d <= vehicle.params["NAV_ACC_RAD"] for d in closest.values()), closest
+    assert max_speed <= 4.0 + 1e-6
+    assert any(isinstance(e, nav.Landed) for e in events)
+    assert any(isinstance(e, nav.Disarmed) for e in events)
+    assert math.hypot(vehicle.state.north, vehicle.state.east) < 1.0  # landed at home
+    assert navigator.mission_state == nav.MISSION_STATE_COMPLETE
+
+
+def test_same_seed_same_flight_different_seed_different_noise():
+    def flight(seed: int) -> tuple[float, float, float]:
+        vehicle = make_vehicle(seed=seed, wind_speed=5.0, wind_from_deg=270.0, gps_noise_m=1.0)
+        vehicle.navigator.set_mission(lawnmower(vehicle, lanes=2))
+        vehicle.run_until(1.5)
+        vehicle.navigator.arm(vehicle.state, has_fix=True)
+        vehicle.navigator.mission_start(vehicle.state)
+        fly_until(vehicle, lambda v: not v.navigator.armed)
+        return vehicle.t, vehicle.reported_ned()[0], vehicle.state.battery_used_mah
+
+    first, again, other = flight(7), flight(7), flight(8)
+    assert first == again
+    assert first[1] != other[1]
+
+
+def test_wind_tilts_the_vehicle_into_it():
+    vehicle = make_vehicle(wind_speed=6.0, wind_from_deg=0.0, gust_sigma=0.0)  # wind from the north
+    vehicle.run_until(1.5)
+    vehicle.navigator.arm(vehicle.state, has_fix=True)
+    vehicle.navigator.takeoff(vehicle.state)
+    fly_until(vehicle, lambda v: v.navigator.mode == nav.FlightMode.LOITER and v.t > 20, limit_s=60)
+    # Hovering against a wind from the north (yaw 0): nose down into it, i.e. pitch forward (negative).
+    assert math.degrees(vehicle.state.pitch) < -2.0
+    assert abs(vehicle.state.ground_speed) < 0.2
+
+
+def test_speed_resets_on_mode_change_and_mission_items_replay_on_resume():
+    vehicle = make_vehicle()
+    navigator = vehicle.navigator
+    navigator.set_mission(lawnmower(vehicle, speed=3.5))
+    vehicle.run_until(1.5)
+    navigator.arm(vehicle.state, has_fix=True)
+    navigator.mission_start(vehicle.state)
+    fly_until(vehicle, lambda v: v.navigator.current_seq >= 2)
+    assert navigator.cruise_speed == 3.5  # the mission's DO_CHANGE_SPEED
+    navigator.change_speed(1, 6.0)
+    assert navigator.cruise_speed == 6.0
+    navigator.set_mode(nav.FlightMode.LOITER, vehicle.state)
+    assert navigator.cruise_speed == vehicle.params["MPC_XY_CRUISE"]  # reset, as PX4 does
+    navigator.set_mode(nav.FlightMode.MISSION, vehicle.state)
+    assert navigator.cruise_speed == 3.5  # resumed: the last speed item before the current one again
+
+
+def test_takeoff_hold_land_and_rtl_commands():
+    vehicle = make_vehicle()
+    navigator = vehicle.navigator
+    vehicle.run_until(1.5)
+    assert navigator.takeoff(vehicle.state) == nav.DENIED  # not armed
+    navigator.arm(vehicle.state, has_fix=True)
+    assert navigator.takeoff(vehicle.state) == nav.ACCEPTED
+    fly_until(vehicle, lambda v: v.navigator.mode == nav.FlightMode.LOITER, limit_s=30)
+    assert vehicle.state.alt == pytest.approx(vehicle.params["MIS_TAKEOFF_ALT"], abs=0.5)
+    assert navigator.reposition(vehicle.state, *vehicle.frame.ned_to_wgs84(15.0, 0.0), 110.0, 3.0) == nav.ACCEPTED
+    fly_until(vehicle, lambda v: v.t > 30, limit_s=40)
+    assert vehicle.state.north == pytest.approx(15.0, abs=0.3)
+    assert vehicle.state.alt == pytest.approx(10.0, abs=0.3)
+    assert navigator.return_to_launch(vehicle.state) == nav.ACCEPTED
+    events = fly_until(vehicle, lambda v: not v.navigator.armed, limit_s=120)
+    assert any(isinstance(e, nav.Landed) for e in events)
+    assert math.hypot(vehicle.state.north, vehicle.state.east) < 1.0
