@@ -124,6 +124,8 @@ def main() -> int:
     print(f"  loop (frame received -> frame handled):                  "
           f"{percentiles([f['latency_ms'] for f in frames])}")
     print(f"  inference:                                               {percentiles([f['infer_ms'] for f in frames])}")
+    print(f"  waiting for the frame's pose telemetry:                  "
+          f"{percentiles([f['geotag_wait_ms'] for f in frames])}")
     return 0 if result.exit_code == 0 else 1
 
 

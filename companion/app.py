@@ -413,16 +413,28 @@ class Flight:
                 return self._finish(f"resume failed: {exc}", EXIT_ABORTED)
         if not self.config.auto_start:
             self.event("waiting", "mission uploaded: waiting for the pilot to start it (AUTO.MISSION)")
-            while not await link.wait_until(lambda s: s.mode == MISSION_MODE, 1.0):
-                await self._process_available_frame(0.0)  # keep acking a lockstep camera while we wait
-                if time.monotonic() - self._started_waiting() > self.config.start_timeout_s:
-                    return self._finish("the pilot did not start the mission", EXIT_ABORTED)
+            deadline = time.monotonic() + self.config.start_timeout_s
+            while link.state.mode != MISSION_MODE:
+                await self._process_available_frame(0.05)  # keep acking a lockstep camera while we wait
+                if time.monotonic() > deadline:
+                    return self._finish(f"the pilot did not start the mission within "
+                                        f"{self.config.start_timeout_s:.0f} s", EXIT_ABORTED)
+            self.event("mission_start", "the pilot started the mission")
             return True
         try:
-            self.event("arm", "arming")
-            await self._with_frames(link.arm())
-            self.event("takeoff", "taking off")
-            await self._with_frames(link.takeoff())
+            for attempt in range(1, 4):
+                self.event("arm", "arming")
+                await self._with_frames(link.arm())
+                self.event("takeoff", "taking off")
+                try:
+                    await self._with_frames(link.takeoff())
+                    break
+                except CommandFailed as exc:
+                    # An autopilot disarms by itself when the take-off does not follow the arming soon
+                    # enough (PX4: COM_DISARM_PRFLT); on a lossy link the take-off can come late.
+                    if attempt == 3 or link.state.in_air:
+                        raise
+                    self.event("takeoff_retry", f"take-off refused ({exc.result}); arming again")
             if not await self._wait_with_frames(lambda s: s.in_air, 60.0):
                 return self._finish("the vehicle did not take off within 60 s", EXIT_ABORTED)
             self.takeoff_t = link.vehicle_time
@@ -434,11 +446,6 @@ class Flight:
                 await self._return_to_launch("start failed")
             return self._finish(f"start failed: {exc}", EXIT_ABORTED)
         return True
-
-    def _started_waiting(self) -> float:
-        if not hasattr(self, "_wait_started"):
-            self._wait_started = time.monotonic()
-        return self._wait_started
 
     async def _with_frames(self, coro):
         """Await a command while frames keep being processed (a lockstep camera must not stall time)."""
@@ -671,11 +678,13 @@ class Flight:
         started = time.monotonic()
         future = self._inference.submit(self.segmenter.metrics, image)
         self._inference_busy = future
+        # A hung model: give up on this frame after a while (the frame watchdog has long since brought the
+        # nominal speed back on a real vehicle; a lockstep simulator is waiting for us).
+        hang_s = max(5.0, 5 * self.limits.inference_budget_s)
         try:
-            cr, cl = await asyncio.wait_for(asyncio.wrap_future(future), self.limits.inference_budget_s)
+            cr, cl = await asyncio.wait_for(asyncio.wrap_future(future), hang_s)
         except TimeoutError:
-            return None, None, f"inference overran {self.limits.inference_budget_s * 1000:.0f} ms", \
-                time.monotonic() - started
+            return None, None, f"inference hung for {hang_s:.0f} s", time.monotonic() - started
         except Exception as exc:  # noqa: BLE001 - any model failure means: fly nominal, log it, go on
             return None, None, f"inference failed: {type(exc).__name__}: {exc}", time.monotonic() - started
         return float(cr), float(cl), None, time.monotonic() - started
@@ -683,7 +692,9 @@ class Flight:
     async def _process(self, frame: Frame) -> None:
         link = self.link
         t = self._capture_time(frame)
+        waited = time.monotonic()
         tag = await link.position_at(t) if t is not None else None
+        geotag_wait_ms = (time.monotonic() - waited) * 1000.0
         adapting = self.commander.adapting
         cr, cl, failure, infer_s = await self._infer(frame.image)
         G = law_speed = None
@@ -691,7 +702,10 @@ class Flight:
         fallback = None
         if adapting:
             self._check_budget()
-            decision = self.planner.on_frame(t if t is not None else 0.0, cr, cl, failure=failure, infer_s=infer_s)
+            # Late in vehicle time, not wall time: a lockstep simulator waits for us, a real vehicle does not.
+            now = link.vehicle_time
+            late_s = now - t if now is not None and t is not None else infer_s
+            decision = self.planner.on_frame(t if t is not None else 0.0, cr, cl, failure=failure, late_s=late_s)
             G, law_speed, speed_cmd, fallback = decision.G, decision.law_speed, decision.target, decision.fallback
             if fallback:
                 self.event("fallback", f"frame {frame.seq}: {fallback}; nominal speed", seq=frame.seq)
@@ -720,6 +734,7 @@ class Flight:
             "mode": state.mode, "mission_current": state.mission_current, "adapting": adapting,
             "floor": self.planner.floor, "fallback": fallback or failure,
             "geotag": tag.source if tag else "none", "geotag_gap_s": round(tag.gap_s, 3) if tag else None,
+            "geotag_wait_ms": round(geotag_wait_ms, 2),
         }
         header = frame.header
         for key in ("lat", "lon", "alt", "yaw", "speed"):
@@ -791,7 +806,10 @@ def _law_metadata(law, source: str) -> dict:
 
 def _describe_segmenter(segmenter, model_path) -> dict:
     described = {"path": str(model_path) if model_path else "default", "class": type(segmenter).__name__}
-    for attr in ("path", "name", "temperature", "input_size"):
+    info = getattr(segmenter, "info", None)
+    if getattr(info, "architecture", None):
+        described["architecture"] = info.architecture
+    for attr in ("path", "backend", "temperature"):
         value = getattr(segmenter, attr, None)
         if value is not None and isinstance(value, str | int | float | Path):
             described[attr] = str(value) if isinstance(value, Path) else value

@@ -45,8 +45,8 @@ class SafetyLimits:
     q: float
     vehicle_min_mps: float = 0.5  # an autopilot treats a tiny or zero cruise speed as "hover" or "default"
     vehicle_max_mps: float | None = None
-    stale_after_s: float = 1.5  # frames missing this long -> nominal (the promise is: within 2 s)
-    inference_budget_s: float = 0.9  # a frame whose inference takes longer is an overrun (1 frame/s)
+    stale_after_s: float = 1.3  # frames (1 Hz) missing this long -> nominal (the promise: within 2 s)
+    inference_budget_s: float = 0.9  # metrics later than this after the capture are an overrun (1 frame/s)
     min_step_mps: float = 0.05  # smaller changes are not worth a command
     max_flight_time_s: float | None = None
     budget_margin: float = 1.1  # turns and accelerations: the path takes longer than length / speed
@@ -155,10 +155,12 @@ class SpeedPlanner:
         self.stale = False
 
     def on_frame(self, t: float, cr: float | None, cl: float | None, *, failure: str | None = None,
-                 infer_s: float | None = None) -> FrameDecision:
-        """One frame's outcome: metrics, or the reason inference gave none."""
-        if failure is None and infer_s is not None and infer_s > self.limits.inference_budget_s:
-            failure = f"inference overran: {infer_s * 1000:.0f} ms > {self.limits.inference_budget_s * 1000:.0f} ms"
+                 late_s: float | None = None) -> FrameDecision:
+        """One frame's outcome: metrics, or the reason inference gave none. `late_s`: how much vehicle time
+        passed from the capture to the metrics; beyond the inference budget they are too old to act on."""
+        budget = self.limits.inference_budget_s
+        if failure is None and late_s is not None and late_s > budget:
+            failure = f"inference overran: {late_s * 1000:.0f} ms > {budget * 1000:.0f} ms after the capture"
         if failure is None and (cr is None or cl is None or not (math.isfinite(cr) and math.isfinite(cl))):
             failure = f"inference gave unusable metrics (cr={cr}, cl={cl})"
         if failure is not None:

@@ -54,7 +54,7 @@ class LinkConfig:
     connect_timeout_s: float = 10.0
     ready_timeout_s: float = 30.0
     command_timeout_s: float = 5.0
-    mission_timeout_s: float = 20.0  # per transfer (upload or download), tried up to 3 times
+    mission_timeout_s: float = 20.0  # per transfer (upload or download), tried up to 4 times
     position_rate_hz: float = 20.0  # geotags and the frame watchdog's clock
 
 
@@ -502,7 +502,8 @@ class VehicleLink:
         except TimeoutError:
             raise CommandFailed(f"{name}()", f"no answer within {timeout_s:.1f} s") from None
         if getattr(result, "name", "") != "SUCCESS":
-            raise CommandFailed(f"{name}({', '.join(map(str, args))})", getattr(result, "name", str(result)))
+            shown = ", ".join(f"{len(a)} items" if isinstance(a, list) else str(a) for a in args)
+            raise CommandFailed(f"{name}({shown})", getattr(result, "name", str(result)))
         return data[0] if data else None
 
     async def set_speed(self, speed_mps: float) -> float:
@@ -530,6 +531,10 @@ class VehicleLink:
 
     async def start_mission(self) -> None:
         await self._callback_call(self.mission._plugin, "start_mission", timeout_s=self.config.command_timeout_s)
+        # Accepted means the vehicle is in AUTO.MISSION now; the next heartbeat (1 Hz, maybe lost) will say so
+        # again, but adaptation need not wait for it.
+        self.state.mode = "MISSION"
+        self.state.touch()
 
     async def set_current_mission_item(self, index: int) -> None:
         await self._callback_call(self.mission._plugin, "set_current_mission_item", int(index),
@@ -543,7 +548,7 @@ class VehicleLink:
         return await self._callback_call(self.mission._plugin, "download_mission",
                                          timeout_s=self.config.mission_timeout_s) or []
 
-    async def upload_and_verify(self, raw_items: list, *, attempts: int = 3) -> None:
+    async def upload_and_verify(self, raw_items: list, *, attempts: int = 4) -> None:
         """Upload, download, compare: the vehicle flies exactly the mission we planned or we do not fly.
         A lossy link may fail a transfer: try again, a few times."""
         for attempt in range(1, attempts + 1):

@@ -37,6 +37,9 @@ from mission.errors import UserError
 log = logging.getLogger(__name__)
 
 PAPER_LAW = Path(__file__).resolve().parents[1] / "companion" / "laws" / "paper.toml"
+# Bridge parameters for evaluation flights: return at the survey altitude, climb and descend briskly.
+FAST_RETURN_PARAMS = ("RTL_RETURN_ALT=10", "MPC_TKO_SPEED=3", "MPC_Z_VEL_MAX_DN=3", "MPC_LAND_SPEED=1.5",
+                      "COM_DISARM_LAND=1")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -122,6 +125,8 @@ class EvalConfig:
     synth_size_m: tuple[float, float] = (30.0, 40.0)
     flight_timeout_s: float = 1800.0
     flight_figures: bool = False
+    # The return leg is no part of the scores (flight time and frames are the survey's): shorten it.
+    sitl_params: list[str] = field(default_factory=lambda: list(FAST_RETURN_PARAMS))
     ssim_speed: float = 3.0  # the paper's SSIM comparison speed
     progress: bool = False
     title: str = "OverFOMO evaluation"
@@ -214,6 +219,12 @@ class EvalContext:
     def lock(self, name: str) -> threading.Lock:
         with self._locks_guard:
             return self._locks.setdefault(name, threading.Lock())
+
+
+def default_jobs() -> int:
+    """Flights in parallel: 2, but 1 where two companions would share two cores (their inference would
+    overrun the frame budget, and the law would fall back to the nominal speed)."""
+    return 2 if (os.cpu_count() or 1) > 2 else 1
 
 
 def flight_specs(config: EvalConfig, field_names: list[str]) -> list[FlightSpec]:
@@ -319,7 +330,8 @@ def fly_in_sitl(spec: FlightSpec, ctx: EvalContext) -> Path:
     flight = SitlFlight(field_dir=ctx.fields[spec.field], log_dir=ctx.paths.log(spec),
                         work_dir=ctx.paths.flight(spec), law=method.law, nominal=spec.speed, q=spec.q,
                         mission=mission, law_config=law_config, model=ctx.config.model, blur=blur,
-                        flight_timeout_s=ctx.config.flight_timeout_s)
+                        flight_timeout_s=ctx.config.flight_timeout_s,
+                        extra_sitl_args=[a for p in ctx.config.sitl_params for a in ("--param", p)])
 
     def seen(frames: int) -> None:
         ctx.frames_seen[spec.label] = frames
@@ -345,7 +357,6 @@ def flight_stage(spec: FlightSpec, ctx: EvalContext) -> dict:
     summary = run_score(ScoreRun(source=log_dir, field_dir=ctx.fields[spec.field], out_dir=paths.score(spec),
                                  model=ctx.config.model, figures=ctx.config.flight_figures,
                                  title=f"{spec.field}: {spec.key}"), segmenter=ctx.segmenter)
-    summary.pop("_result", None)
     paths.failed(spec).unlink(missing_ok=True)
     return json.loads(paths.result(spec).read_text()) if paths.result(spec).is_file() else summary
 
@@ -504,7 +515,8 @@ def comparison_notes(rows: list[dict]) -> list[str]:
             for key, what in (("iou_crop", "IoU crop"), ("iou_weed", "IoU weed")):
                 a, b = mean(method, speed, key), mean("stc-pa", speed, key)
                 if a is not None and b is not None:
-                    parts.append(f"{what} {a:.3f} vs {b:.3f} ({'better' if a > b else 'worse' if a < b else 'equal'})")
+                    verdict = "equal" if abs(a - b) < 0.0005 else "better" if a > b else "worse"
+                    parts.append(f"{what} {a:.3f} vs {b:.3f} ({verdict})")
             ta, tb = mean(method, speed, "flight_time_s"), mean("stc-pa", speed, "flight_time_s")
             if ta is not None and tb is not None:
                 parts.append(f"flight time {ta:.0f} s vs {tb:.0f} s ({(ta - tb) / tb:+.0%})")
@@ -550,7 +562,7 @@ def write_evaluation_report(config: EvalConfig, ctx: EvalContext, specs: list[Fl
                 ReportSection(heading="OverFOMO against STC-PA", paragraphs=comparison_notes(rows) or ["-"]),
                 ReportSection(heading="Figures", figures=figures)]
     notes = [f"{spec.label}: {problem}" for spec in specs for problem in (results.get(spec) or {}).get("problems", [])
-             if "survey altitude" not in problem]
+             if "survey altitude" not in problem and "survey started" not in problem]
     if notes:
         sections.append(ReportSection(heading="Notes from the flights", paragraphs=notes))
     if config.flight_figures:

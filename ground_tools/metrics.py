@@ -100,7 +100,7 @@ def ssim_map(reference: np.ndarray, test: np.ndarray, *, mask: np.ndarray | None
     return SsimResult(mean=mean, map=full, scored=mask)
 
 
-def ssim_histogram(ssim: SsimResult, *, bins: int = 50) -> dict:
+def ssim_histogram(ssim: SsimResult, *, bins: int = 200) -> dict:
     """Histogram of the SSIM map over the scored pixels, as fractions of them, on [-1, 1]."""
     values = ssim.map[ssim.scored]
     counts, edges = np.histogram(values, bins=bins, range=(-1.0, 1.0))

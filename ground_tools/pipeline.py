@@ -200,12 +200,14 @@ class SitlFlight:
             if code is not None:
                 return code
             if sitl.poll() is not None and fly.poll() is None:
-                # The bridge is gone before the companion finished: give the companion a moment to notice.
+                # The bridge is gone (exit 0: landed, as asked) before the companion finished: give the
+                # companion time to notice and close its log.
                 try:
-                    return fly.wait(timeout=20)
+                    return fly.wait(timeout=90 if sitl.returncode == 0 else 30)
                 except subprocess.TimeoutExpired:
-                    raise StageError("sitl", f"the simulator exited with {sitl.returncode} mid-flight",
-                                     advice_for_exit(sitl.returncode)) from None
+                    what = "landed" if sitl.returncode == 0 else f"exited with {sitl.returncode} mid-flight"
+                    raise StageError("fly", f"the simulator {what} but the companion did not finish",
+                                     advice_for_exit(sitl.returncode) + "; see fly.log") from None
             time.sleep(0.25)
         raise StageError("fly", f"the flight took longer than {self.flight_timeout_s:.0f} s",
                          advice_for_exit(None))

@@ -19,6 +19,7 @@ log = logging.getLogger(__name__)
 
 LABEL_COLOURS = np.array([[60, 45, 30], [40, 200, 60], [230, 40, 40]], np.uint8)  # background, crop, weed
 UNCOVERED_GREY = np.array([200, 200, 200], np.uint8)
+SSIM_MAP_MIN = 0.5  # the colour scale's red end: blur moves SSIM within about [0.5, 1]
 DISPLAY_PX = 1100  # longest side of a map figure, so figures stay small whatever the field
 
 
@@ -70,9 +71,19 @@ def labels_preview(labels: np.ndarray, region: np.ndarray | None = None) -> np.n
     return small
 
 
+def _histogram_floor(histograms: Sequence[dict]) -> float:
+    """Where the SSIM histograms' x axis starts: below the lowest 0.5 % of any of them, at most 0.5."""
+    floor = 0.5
+    for hist in histograms:
+        cumulative = np.cumsum(hist["fraction"])
+        index = int(np.searchsorted(cumulative, 0.005))
+        floor = min(floor, float(hist["edges"][min(index, len(hist["edges"]) - 1)]) - 0.05)
+    return max(-1.0, floor)
+
+
 def plot_ssim_map(ax, ssim: np.ndarray, grid, title: str):
     step = display_step(ssim.shape)
-    image = ax.imshow(np.ma.masked_invalid(ssim[::step, ::step]), cmap="RdYlBu", vmin=0.0, vmax=1.0,
+    image = ax.imshow(np.ma.masked_invalid(ssim[::step, ::step]), cmap="RdYlBu", vmin=SSIM_MAP_MIN, vmax=1.0,
                       extent=_extent(grid), interpolation="nearest")
     ax.set_title(title)
     ax.set_xlabel("east (m)")
@@ -133,7 +144,7 @@ def save_flight_figures(result, frames: list[dict] | None, out_dir: Path, *, tit
         hist = result.summary["ssim_histogram"]
         edges = np.array(hist["edges"])
         ax2.bar(edges[:-1], hist["fraction"], width=np.diff(edges), align="edge", color="tab:blue")
-        ax2.set_xlim(-0.2, 1.0)
+        ax2.set_xlim(_histogram_floor([hist]), 1.0)
         ax2.set_xlabel("SSIM")
         ax2.set_ylabel("fraction of covered pixels")
         ax2.set_title(f"mean SSIM {result.summary['ssim_mean']:.3f}")
@@ -250,7 +261,7 @@ def plot_ssim_comparison(views: Sequence[FlightView], path: Path, *, title: str 
         edges = np.array(view.ssim_histogram["edges"])
         centres = (edges[:-1] + edges[1:]) / 2
         hist_ax.plot(centres, view.ssim_histogram["fraction"], label=view.label, drawstyle="steps-mid")
-    hist_ax.set_xlim(-0.2, 1.0)
+    hist_ax.set_xlim(_histogram_floor([v.ssim_histogram for v in views]), 1.0)
     hist_ax.set_xlabel("SSIM")
     hist_ax.set_ylabel("fraction of covered pixels")
     _legend(hist_ax)

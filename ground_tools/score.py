@@ -20,7 +20,7 @@ from typing import Protocol
 import numpy as np
 
 from ground_tools.metrics import CROP, WEED, coverage_fraction, iou_per_class, ssim_histogram, ssim_map
-from ground_tools.stitch import Mosaic, MosaicGrid
+from ground_tools.stitch import Mosaic, MosaicGrid, mission_frames, mission_window
 from mission.errors import FieldError, UserError
 
 log = logging.getLogger(__name__)
@@ -205,30 +205,6 @@ class ScoreResult:
     problems: list[str] = field(default_factory=list)
 
 
-def mission_window(flight) -> tuple[float, float] | None:
-    """(start, end) vehicle time of the survey from the companion's events: mission_start to
-    mission_finished (the end of the survey legs, before the return), or None when they are missing."""
-    start = end = None
-    for event in flight.events:
-        t = event.get("t")
-        if not isinstance(t, int | float):
-            continue
-        kind = str(event.get("kind", ""))
-        if kind in ("mission_start", "mission_started") and start is None:
-            start = float(t)
-        elif kind in ("mission_finished", "mission_complete") and start is not None and end is None:
-            end = float(t)
-    return (start, end) if start is not None and end is not None and end > start else None
-
-
-def mission_frames(flight) -> list[dict]:
-    """The frames taken during the survey (all frames when the log has no mission events)."""
-    window = mission_window(flight)
-    if window is None:
-        return list(flight.frames)
-    return [f for f in flight.frames if isinstance(f.get("t"), int | float) and window[0] <= f["t"] <= window[1]]
-
-
 def flight_summary(flight) -> dict:
     """Flight time and speeds from a flight log (companion.flight_log.FlightLog). Flight time is the
     survey's, mission start to finish; without those events, the span of the frames' times."""
@@ -244,10 +220,22 @@ def flight_summary(flight) -> dict:
     else:
         flight_time, source = None, None
     law = flight.metadata.get("law")
-    # Did the vehicle fly what was commanded? Median |measured - commanded| over survey frames, comparing a
-    # frame's speed with the command after the frame before (turns slow the vehicle: the median ignores them).
-    errors = [abs(float(b["speed"]) - float(a["speed_cmd"])) for a, b in zip(frames, frames[1:], strict=False)
-              if isinstance(a.get("speed_cmd"), int | float) and isinstance(b.get("speed"), int | float)]
+    # Did the vehicle fly what was commanded? On straight legs (heading steady over three frames) a frame's
+    # speed should match the command sent after the frame before; the median ignores the odd transient.
+    from ground_tools.stitch import camera_of_log
+
+    survey_alt = camera_of_log(flight.metadata).altitude_m
+    errors = []
+    for a, b, c in zip(frames, frames[1:], frames[2:], strict=False):
+        yaws = [f.get("yaw") for f in (a, b, c)]
+        if not all(isinstance(v, int | float) for v in yaws) or not isinstance(c.get("speed"), int | float):
+            continue
+        if not all(isinstance(f.get("alt"), int | float) and abs(f["alt"] - survey_alt) < 0.1 * survey_alt
+                   for f in (b, c)):
+            continue  # climbing to the survey altitude
+        steady = all(abs((y2 - y1 + 180.0) % 360.0 - 180.0) < 3.0 for y1, y2 in zip(yaws, yaws[1:], strict=False))
+        if steady and isinstance(b.get("speed_cmd"), int | float):
+            errors.append(abs(float(c["speed"]) - float(b["speed_cmd"])))
     return {
         "speed_tracking_error_mps": float(np.median(errors)) if errors else None,
         "flight_time_s": flight_time,
@@ -467,5 +455,4 @@ def run_score(run: ScoreRun, *, segmenter: SegmenterLike | None = None) -> dict:
                                       title=run.title or field_rasters.name)
         summary["figures"] = {k: str(v) for k, v in figures.items()}
     write_json_atomic(run.out_dir / RESULT_FILE, summary)
-    summary["_result"] = result  # for callers in this process (figures across flights); not in the JSON
     return summary

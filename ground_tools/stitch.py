@@ -247,17 +247,44 @@ def plan_grid(poses: Iterable[tuple[FramePose, int, int]], *, gsd_m: float, crs:
                                gsd_m=gsd_m, crs=crs)
 
 
+def mission_window(flight) -> tuple[float, float] | None:
+    """(start, end) vehicle time of the survey from the companion's events: mission_start to
+    mission_finished (the end of the survey legs, before the return), or None when they are missing."""
+    start = end = None
+    for event in flight.events:
+        t = event.get("t")
+        if not isinstance(t, int | float):
+            continue
+        kind = str(event.get("kind", ""))
+        if kind in ("mission_start", "mission_started") and start is None:
+            start = float(t)
+        elif kind in ("mission_finished", "mission_complete") and start is not None and end is None:
+            end = float(t)
+    return (start, end) if start is not None and end is not None and end > start else None
+
+
+def mission_frames(flight) -> list[dict]:
+    """The frames taken during the survey (all frames when the log has no mission events)."""
+    window = mission_window(flight)
+    if window is None:
+        return list(flight.frames)
+    return [f for f in flight.frames if isinstance(f.get("t"), int | float) and window[0] <= f["t"] <= window[1]]
+
+
 def stitch_log(
     folder: str | Path,
     *,
     grid: MosaicGrid | None = None,
     camera: CameraModel | None = None,
     altitude_tolerance: float = ALTITUDE_TOLERANCE,
+    survey_only: bool = True,
     progress: bool = False,
 ) -> StitchResult:
     """Stitch a flight log folder. Frames with a missing image or geotag, or taken more than
     `altitude_tolerance` (a fraction) above or below the survey altitude, are left out and listed in
-    `problems`. The grid is trimmed to the pixels the frames covered."""
+    `problems`. With `survey_only`, only the frames between the companion's mission_start and
+    mission_finished events are used (not the transit home at cruise speed). The grid is trimmed to the
+    pixels the frames covered."""
     from tqdm import tqdm
 
     from companion.flight_log import read_flight_log
@@ -265,7 +292,11 @@ def stitch_log(
     flight = read_flight_log(folder)
     problems = list(flight.problems)
     camera = camera or camera_of_log(flight.metadata)
-    records = [r for r in flight.frames if r.get("image")]
+    frames = mission_frames(flight) if survey_only else list(flight.frames)
+    if len(frames) < len(flight.frames):
+        problems.append(f"{len(flight.frames) - len(frames)} frame(s) before the survey started or after it "
+                        f"finished (take-off, return); left them out")
+    records = [r for r in frames if r.get("image")]
     if not records:
         raise UserError(f"{folder} holds no frames with images; was the camera stream connected?")
     first = next((r for r in records if _has_geotag(r)), None)
@@ -306,8 +337,9 @@ def stitch_log(
         problems.append(f"{unreadable} frame image(s) unreadable (damaged files?); left them out")
     if used == 0:
         raise UserError(f"none of the {len(records)} frame images in {folder} could be read")
-    for problem in problems:  # frames off the survey altitude are expected: every flight has a climb
-        log.log(logging.DEBUG if "survey altitude" in problem else logging.WARNING, "%s: %s", folder, problem)
+    for problem in problems:
+        expected = "survey altitude" in problem or "survey started" in problem  # every flight has a climb
+        log.log(logging.DEBUG if expected else logging.WARNING, "%s: %s", folder, problem)
     canvas = canvas.trimmed()
     return StitchResult(canvas=canvas, frames_used=used, frames_total=len(flight.frames), problems=problems)
 

@@ -26,8 +26,9 @@ from mission.frame_stream import DEFAULT_CAMERA_URL, encode_frame
 from sitl_bridge.camera import CameraEmulator, CameraPose
 from sitl_bridge.camera_stream import CameraStreamServer
 from sitl_bridge.clock import DEFAULT_LOCKSTEP_SPEEDUP, ClockMode, SimClock
+from sitl_bridge.links import load_signing_key, parse_link_url
 from sitl_bridge.params import ParamError, ParamStore
-from sitl_bridge.protocol import AutopilotProtocol, ProtocolConfig, load_signing_key, parse_link_url
+from sitl_bridge.protocol import AutopilotProtocol, ProtocolConfig
 from sitl_bridge.vehicle import SimVehicle, VehicleConfig
 
 log = logging.getLogger(__name__)
@@ -300,7 +301,7 @@ class Bridge:
             "blur_px": self._blur_px(speed, alt),
         }
         receivers = self.camera_server.broadcast(encode_frame(header, image, self.config.frame_encoding))
-        self.protocol.camera_image_captured(seq, lat, lon, alt, yaw_deg, state.t)
+        self.protocol.camera_image_captured(seq, lat, lon, alt, yaw_deg)
         if self.clock.mode == ClockMode.LOCKSTEP and receivers:
             return receivers, seq
         return None

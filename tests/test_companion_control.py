@@ -47,7 +47,7 @@ def test_failure_and_overrun_fall_back_to_nominal_and_restart_the_law():
     decision = p.on_frame(4.0, None, None, failure="RuntimeError: boom")
     assert decision.target == 3.0 and decision.fallback == "RuntimeError: boom" and decision.G is None
     p.on_frame(5.0, *BARE)
-    decision = p.on_frame(6.0, *BARE, infer_s=1.4)
+    decision = p.on_frame(6.0, *BARE, late_s=1.4)
     assert decision.target == 3.0 and "overran" in decision.fallback
     assert p.on_frame(7.0, float("nan"), 0.9).fallback
     # after a fallback the law starts again from nominal
@@ -139,3 +139,12 @@ def test_commander_stops_on_rtl_and_mission_end():
     assert c.observe_mission_finished()
     assert c.speed_to_send(2.0) is None
     assert c.observe_mission_finished() is None
+
+
+def test_resume_after_a_pause_restarts_the_watchdog_but_keeps_the_law():
+    p = planner()
+    p.start(0.0)
+    speed = p.on_frame(1.0, *BARE).target
+    p.resume(10.0)  # the pilot held for 9 s: no frames were expected meanwhile
+    assert p.tick(10.5) is None and p.target == speed
+    assert p.on_frame(11.0, *BARE).target > speed

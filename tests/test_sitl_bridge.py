@@ -250,6 +250,19 @@ def test_garbage_truncated_and_mutated_frames_and_bad_mission_items_leave_it_ans
         time.sleep(0.3)
         state = bridge.vehicle.state
         assert all(math.isfinite(v) for v in (state.north, state.east, state.alt, state.vel_north, state.yaw))
+        # A camera client that sends something other than acks is disconnected; the stream goes on.
+        host, camera_port = bridge.camera_url[len("tcp://"):].rsplit(":", 1)
+        with socket.create_connection((host, int(camera_port)), timeout=5) as rogue:
+            rogue.sendall(b"GET / HTTP/1.1\r\n\r\n")
+            rogue.settimeout(5)
+            try:
+                while rogue.recv(1 << 20):
+                    pass  # frames it was sent before the bridge read its garbage
+            except ConnectionResetError:
+                pass
+        good = CameraClient(bridge.camera_url)
+        wait_for(lambda: len(good.headers) >= 1, 5, "a frame for a well-behaved client")
+        good.close()
         assert gcs.wait_heartbeat(3) is not None
         assert bridge._thread is not None and bridge._thread.is_alive()
     finally:

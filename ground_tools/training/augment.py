@@ -27,7 +27,7 @@ class AugmentConfig:
     blur_probability: float = 0.5
     blur_range_px: tuple[float, float] = (1.0, 9.0)
     # Weeds are a few per cent of the pixels: centre this share of the crops on a weed pixel.
-    weed_focus_probability: float = 0.3
+    weed_focus_probability: float = 0.1
 
 
 def crop_window_radius(crop_px: int, scale: float, rotate: bool) -> float:

@@ -41,6 +41,8 @@ class TrainConfig:
     batch_size: int = 16
     learning_rate: float = 1e-3
     lr_schedule: str = "constant"  # "constant" (the paper) or "cosine" (decays to 5 % over all epochs)
+    # "ce" (cross-entropy) or "ce+dice"; Dice over-weights the rare weed class (crop gets called weed).
+    loss: str = "ce"
     seed: int = 0
     exclude_fields: tuple[str, ...] = ()
     val_data: tuple[Path, ...] = ()
@@ -62,6 +64,8 @@ class TrainConfig:
             raise UserError(f"--val-fraction must be in (0, 0.5), got {self.val_fraction}")
         if self.lr_schedule not in ("constant", "cosine"):
             raise UserError(f"unknown --lr-schedule {self.lr_schedule!r}; choose constant or cosine")
+        if self.loss not in ("ce", "ce+dice"):
+            raise UserError(f"unknown --loss {self.loss!r}; choose ce or ce+dice")
         if self.precision not in ("bf16", "fp32"):
             raise UserError(f"unknown --precision {self.precision!r}; choose bf16 or fp32")
 
@@ -276,7 +280,9 @@ def train(config: TrainConfig, *, progress: bool = True) -> dict:
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=config.precision == "bf16"):
                 logits = model(x)
             logits = logits.float()
-            loss = torch.nn.functional.cross_entropy(logits, y) + dice(logits, y)
+            loss = torch.nn.functional.cross_entropy(logits, y)
+            if config.loss == "ce+dice":
+                loss = loss + dice(logits, y)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()
@@ -303,7 +309,7 @@ def train(config: TrainConfig, *, progress: bool = True) -> dict:
             config.epochs, record["loss"], metrics["iou_background"], metrics["iou_crop"], metrics["iou_weed"],
             record["seconds"], "  best" if is_best else "",
         )
-    return export_checkpoint(out / CHECKPOINT_BEST, out / config.export_name, command=config.command)
+    return export_checkpoint(out / CHECKPOINT_BEST, out / config.export_name)
 
 
 def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "") -> dict:
@@ -325,7 +331,8 @@ def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "
     config = checkpoint.get("config", {})
     metadata = base_metadata(architecture)
     metadata["training"] = {
-        "command": command or config.get("command", ""),
+        "command": config.get("command", ""),  # the training command (the last one, when it was resumed)
+        "export_command": command,
         "checkpoint": checkpoint_path.name,
         "epoch": checkpoint["epoch"] + 1,
         "epochs": config.get("epochs"),
@@ -333,6 +340,8 @@ def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "
         "batch_size": config.get("batch_size"),
         "crop_px": config.get("augment", {}).get("crop_px"),
         "seed": config.get("seed"),
+        "lr_schedule": config.get("lr_schedule"),
+        "loss": config.get("loss"),
         "data": config.get("data"),
         "exclude_fields": config.get("exclude_fields"),
         "validation_iou": {k[4:]: v for k, v in metrics.items() if k.startswith("iou_")},

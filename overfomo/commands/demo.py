@@ -36,7 +36,9 @@ def register(subparsers) -> None:
     p.add_argument("--seed", type=int, default=1, help="synthetic field seed (default 1)")
     p.add_argument("--size", type=_size, default=(40.0, 60.0), metavar="WxH", help="field size in metres (default 40x60)")
     p.add_argument("--speed", type=float, default=3.0, metavar="M/S", help="nominal speed (default 3)")
-    p.add_argument("--jobs", type=int, default=2, help="flights in parallel (default 2)")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="flights in parallel (default 2; 1 on a machine with 2 cores or fewer, where two "
+                        "companions' inference would overrun the 0.9 s frame budget)")
     p.add_argument("--model", type=Path, default=None, help="segmentation model (default: the shipped one)")
     p.add_argument("--fresh", action="store_true",
                    help="fly again: forget the flights of an earlier run (the field is kept)")
@@ -61,7 +63,7 @@ def comparison_lines(rows: list[dict]) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ground_tools.evaluate import demo_config, run_evaluation
+    from ground_tools.evaluate import default_jobs, demo_config, run_evaluation
 
     if args.seed < 0:
         raise UserError(f"--seed must be non-negative, got {args.seed}")
@@ -76,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
 
         shutil.rmtree(args.out / "flights")
     start = time.monotonic()
-    config = demo_config(args.out, seed=args.seed, size_m=args.size, speed=args.speed, jobs=args.jobs,
+    config = demo_config(args.out, seed=args.seed, size_m=args.size, speed=args.speed, jobs=args.jobs or default_jobs(),
                          model=args.model)
     from ground_tools.pipeline import StageError
 

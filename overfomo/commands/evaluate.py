@@ -50,7 +50,9 @@ def register(subparsers) -> None:
     p.add_argument("--ideal", action="store_true", help="also fly the ideal: STC-PA at 2 m/s without blur")
     p.add_argument("--ideal-speed", type=float, default=2.0, metavar="M/S", help="the ideal's speed (default 2)")
     p.add_argument("--out", type=Path, required=True, help="output folder (reused to resume)")
-    p.add_argument("--jobs", type=int, default=2, help="flights in parallel (default 2)")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="flights in parallel (default 2; 1 on a machine with 2 cores or fewer, where two "
+                        "companions' inference would overrun the 0.9 s frame budget)")
     p.add_argument("--model", type=Path, default=None, help="segmentation model (default: the shipped one)")
     p.add_argument("--law-calibrated", type=Path, default=None, metavar="TOML",
                    help="fly overfomo-calibrated with this law file at every speed instead of calibrating")
@@ -65,11 +67,11 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ground_tools.evaluate import EvalConfig, run_evaluation, summary_table
+    from ground_tools.evaluate import EvalConfig, default_jobs, run_evaluation, summary_table
     from ground_tools.report import markdown_table
 
     config = EvalConfig(out=args.out, fields=args.fields, speeds=args.speeds, q=args.q, methods=args.methods,
-                        ideal=args.ideal, ideal_speed=args.ideal_speed, jobs=args.jobs, model=args.model,
+                        ideal=args.ideal, ideal_speed=args.ideal_speed, jobs=args.jobs or default_jobs(), model=args.model,
                         law_calibrated=args.law_calibrated, calibration_fields=args.calibration_fields,
                         synth_size_m=args.synth_size, flight_timeout_s=args.flight_timeout,
                         flight_figures=args.flight_figures, progress=True)

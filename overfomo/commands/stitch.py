@@ -27,6 +27,9 @@ def register(subparsers) -> None:
     parser.add_argument("--altitude-tolerance", type=float, default=0.2, metavar="FRACTION",
                         help="leave out frames further than this fraction off the survey altitude "
                              "(take-off, landing, return to launch; default 0.2)")
+    parser.add_argument("--all-frames", action="store_true",
+                        help="use the frames before the survey started and after it finished too (by default "
+                             "only those between the companion's mission_start and mission_finished events)")
     parser.set_defaults(handler=run)
 
 
@@ -39,7 +42,8 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--out {args.out} should end in .tif (a GeoTIFF)")
     if not 0 <= args.altitude_tolerance <= 10:
         raise UserError(f"--altitude-tolerance must be in [0, 10], got {args.altitude_tolerance}")
-    result = stitch_log(args.log, altitude_tolerance=args.altitude_tolerance, progress=True)
+    result = stitch_log(args.log, altitude_tolerance=args.altitude_tolerance, survey_only=not args.all_frames,
+                        progress=True)
     grid = result.grid
     write_mosaic(args.out, result.canvas.rgb, result.canvas.covered, grid,
                  tags={"flight_log": args.log.resolve(), "frames_used": result.frames_used})

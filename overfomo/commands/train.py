@@ -90,6 +90,8 @@ def register(subparsers) -> None:
     parser.add_argument("--crop", type=_positive_int, default=256, help="crop size in px (divisible by 32)")
     parser.add_argument("--lr", type=float, default=1e-3, help="Adam learning rate (default 1e-3)")
     parser.add_argument("--lr-schedule", choices=("constant", "cosine"), default="constant")
+    parser.add_argument("--loss", choices=("ce", "ce+dice"), default="ce",
+                        help="cross-entropy (default) or cross-entropy + Dice")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--exclude-field", action="append", default=[], metavar="NAME",
                         help="leave out the field with this folder name (repeatable)")
@@ -149,7 +151,7 @@ def run(args) -> int:
     config = TrainConfig(
         data=tuple(data), out=args.out, architecture=args.architecture, epochs=args.epochs,
         steps_per_epoch=args.steps_per_epoch, batch_size=args.batch_size, learning_rate=args.lr,
-        lr_schedule=args.lr_schedule, seed=args.seed, exclude_fields=tuple(args.exclude_field),
+        lr_schedule=args.lr_schedule, loss=args.loss, seed=args.seed, exclude_fields=tuple(args.exclude_field),
         val_data=tuple(args.val_data), val_fraction=args.val_fraction,
         augment=AugmentConfig(crop_px=args.crop, blur_probability=args.blur_probability),
         precision=args.precision, threads=args.threads, resume=args.resume, command=command,
