@@ -252,6 +252,7 @@ class Flight:
         self._rtl_requested = False
         self._rtl_reason: str | None = None
         self._background: set[asyncio.Task] = set()
+        self._stopping = False
         self._reboots_handled = 0
         self._last_mission_current = 0
         self._last_vehicle_t: float | None = None
@@ -390,9 +391,9 @@ class Flight:
             if started:
                 await self._frame_loop()
         finally:
+            self._stopping = True
             watcher.cancel()
-            with contextlib.suppress(asyncio.CancelledError, Exception):
-                await watcher
+            await asyncio.wait({watcher}, timeout=2.0)
             await self.latest.stop()
             if self.progress is not None:
                 self.progress.close()
@@ -471,7 +472,7 @@ class Flight:
 
     async def _watch_vehicle(self) -> None:
         """Keeps watching whatever goes wrong in one update: a flying vehicle needs its watcher."""
-        while True:
+        while not self._stopping:
             try:
                 await self._watch_vehicle_updates()
             except asyncio.CancelledError:
@@ -486,7 +487,7 @@ class Flight:
         state = self.link.state
         last_current = -1
         was_connected = True
-        while True:
+        while not self._stopping:
             await state.next_change(0.5)
             if state.connected and not was_connected:
                 self.commander.observe_link_restored()
@@ -586,7 +587,9 @@ class Flight:
                     end_deadline = time.monotonic() + config.end_timeout_s
                     if config.auto_start and state.in_air and state.mode not in (*RETURN_MODES, MISSION_MODE):
                         await self._return_to_launch("mission finished")  # it loiters at the last waypoint
-                if not state.in_air or not config.auto_start:
+                # Landed: on the ground, or disarmed (the landed-state message may be lost; a landed
+                # vehicle disarms itself within seconds).
+                if not state.in_air or not state.armed or not config.auto_start:
                     self._finish("mission complete", EXIT_OK)
                     return
                 if time.monotonic() > end_deadline:

@@ -320,9 +320,12 @@ class LatestFrame:
         """The newest frame not handed out yet, waiting up to timeout_s; None if none came."""
         if self._latest is None:
             self._new.clear()
+            waiter = asyncio.ensure_future(self._new.wait())
             try:
-                await asyncio.wait_for(self._new.wait(), timeout_s)
-            except TimeoutError:
+                await asyncio.wait({waiter}, timeout=timeout_s)  # not wait_for: see VehicleState.next_change
+            finally:
+                waiter.cancel()
+            if self._latest is None:
                 return None
         frame, self._latest = self._latest, None
         return frame
@@ -334,6 +337,5 @@ class LatestFrame:
     async def stop(self) -> None:
         if self._task is not None:
             self._task.cancel()
-            with contextlib.suppress(asyncio.CancelledError, Exception):
-                await self._task
+            await asyncio.wait({self._task}, timeout=2.0)
         await self.camera.close()

@@ -251,9 +251,11 @@ class VehicleState:
         """Wait until the next update (True) or the timeout (False). Any number of tasks may wait."""
         fut = asyncio.get_running_loop().create_future()
         self._waiters.append(fut)
-        try:
-            await asyncio.wait_for(fut, timeout_s)
-        except TimeoutError:
+        # asyncio.wait, not wait_for: Python 3.11's wait_for can swallow a cancellation that arrives as the
+        # future completes, and a watcher that cannot be cancelled never ends.
+        await asyncio.wait({fut}, timeout=timeout_s)
+        if not fut.done():
+            fut.cancel()
             return False
         return True
 
@@ -573,9 +575,8 @@ class VehicleLink:
         tasks, self._tasks = self._tasks, []
         for task in tasks:
             task.cancel()
-        for task in tasks:
-            with contextlib.suppress(asyncio.CancelledError, Exception):
-                await task
+        if tasks:
+            await asyncio.wait(tasks, timeout=2.0)
         for name in ("action", "telemetry", "mission", "direct"):
             plugin = self.__dict__.pop(name, None)
             if plugin is not None:

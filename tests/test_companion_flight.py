@@ -314,6 +314,25 @@ class FlakySegmenter:
         return self.inner.metrics(rgb)
 
 
+def fly_bounded(config: FlyConfig, *, segmenter=None, timeout_s: float = 150.0, stacks_after_s: float = 40.0):
+    """Fly, bounded; a flight still going after `stacks_after_s` writes its tasks' stacks beside its log
+    (these flights take 5 to 30 s: a longer one is stuck somewhere worth knowing)."""
+
+    async def main():
+        flight = asyncio.ensure_future(fly(config, segmenter=segmenter))
+        done, _ = await asyncio.wait({flight}, timeout=stacks_after_s)
+        if not done:
+            import io
+
+            out = io.StringIO()
+            for task in asyncio.all_tasks():
+                task.print_stack(file=out)
+            Path(f"{config.log_dir}.stacks.txt").write_text(out.getvalue())  # noqa: ASYNC240 - a test's post-mortem
+        return await asyncio.wait_for(flight, max(1.0, timeout_s - stacks_after_s))
+
+    return asyncio.run(main())
+
+
 def fly_config(field_dir, model, log_dir, *, mavlink_port, camera_port, **kw) -> FlyConfig:
     return FlyConfig(connect=f"udpin://127.0.0.1:{mavlink_port}", camera=f"tcp://127.0.0.1:{camera_port}",
                      field=field_dir, model=model, log_dir=log_dir, auto_start=True, nominal=NOMINAL,
@@ -338,7 +357,7 @@ def run_flight(workdir, field_dir, model, name, *, segmenter=None, relay_loss=No
     try:
         config = fly_config(field_dir, model, workdir / name, mavlink_port=mavlink_port,
                             camera_port=companion_camera, **kw)
-        result = asyncio.run(asyncio.wait_for(fly(config, segmenter=segmenter), 150))
+        result = fly_bounded(config, segmenter=segmenter)
     finally:
         bridge.stop()
         if relay is not None:
@@ -529,7 +548,7 @@ def test_bridge_restart_mid_flight_resumes_and_finishes(workdir, field_dir, mode
     watcher.start()
     try:
         config = fly_config(field_dir, model, log_dir, mavlink_port=mavlink_port, camera_port=camera_port)
-        result = asyncio.run(asyncio.wait_for(fly(config), 150))
+        result = fly_bounded(config)
     finally:
         watcher.join(5)
         bridge.stop()
@@ -675,7 +694,7 @@ def test_mission_file_pilot_takeover_and_flight_time_budget(workdir, field_dir, 
         config = FlyConfig(connect=f"udpin://127.0.0.1:{mavlink_port}", camera=f"tcp://127.0.0.1:{camera_port}",
                            mission=mission_file, model=model, log_dir=log_dir, auto_start=True, nominal=NOMINAL,
                            max_flight_time_s=budget_s, progress=False)
-        result = asyncio.run(asyncio.wait_for(fly(config), 150))
+        result = fly_bounded(config)
     finally:
         bridge.stop()
         pilot.stop()
@@ -710,7 +729,7 @@ def test_without_auto_start_the_pilot_starts_the_mission(workdir, field_dir, mod
         config = FlyConfig(connect=f"udpin://127.0.0.1:{mavlink_port}", camera=f"tcp://127.0.0.1:{camera_port}",
                            field=field_dir, model=model, log_dir=log_dir, nominal=NOMINAL, progress=False,
                            start_timeout_s=60.0)
-        result = asyncio.run(asyncio.wait_for(fly(config), 150))
+        result = fly_bounded(config)
     finally:
         bridge.stop()
         pilot.stop()
