@@ -34,7 +34,15 @@ from companion.control import (
     budget_verdict,
     remaining_path_m,
 )
-from companion.link import GLOBAL_FRAMES, CommandFailed, LinkConfig, LinkError, VehicleLink, to_mavsdk_item
+from companion.link import (
+    GLOBAL_FRAMES,
+    CommandFailed,
+    LinkConfig,
+    LinkError,
+    VehicleLink,
+    check_connection_url,
+    to_mavsdk_item,
+)
 from mission.errors import UserError
 
 log = logging.getLogger(__name__)
@@ -138,8 +146,7 @@ class FieldToPlan:
         east, north = frame.to_local(*zip(*[(y, x) for x, y in outline.exterior.coords], strict=True))
         distance = Polygon(list(zip(east, north, strict=True))).distance(Point(0.0, 0.0))
         if distance > max_distance_m:
-            where = f"{distance / 1000:.1f} km" if distance >= 1000 else f"{distance:.0f} m"
-            raise UserError(f"field {self.folder.path} is {where} from the vehicle's home ({home[0]:.6f}, "
+            raise UserError(f"field {self.folder.path} is {_distance_text(distance)} from the vehicle's home ({home[0]:.6f}, "
                             f"{home[1]:.6f}): is it for another place?")
 
     def plan(self, home: tuple[float, float, float], nominal: float) -> MissionPlan:
@@ -148,6 +155,10 @@ class FieldToPlan:
         from mission.planning import plan_coverage
 
         plan = plan_coverage(self.folder.field, start=(home[0], home[1]))
+        if plan.legs_outside:  # as `overfomo plan` refuses it: never fly out of the field or over a hole
+            raise UserError(f"field {self.folder.path}: {len(plan.legs_outside)} legs of the planned path would "
+                            "leave the field or cross a hole; plan it with `overfomo plan --heading DEG` and "
+                            "fly --mission")
         mission = build_mission(plan, self.folder.field, nominal_speed=nominal, home=(home[0], home[1]))
         items = list(mission.items)
         return MissionPlan(items=items, source=str(self.folder.path), description={
@@ -179,13 +190,14 @@ def build_law(config: FlyConfig):
                        calibration=file_config.calibration), source
 
 
-def load_segmenter(config: FlyConfig):
+def load_segmenter(model: Path | None):
+    """The onboard model: the given NAME.onnx, or the shipped default."""
     from companion.perception import Segmenter as OnnxSegmenter
 
-    if config.model is not None:
-        if not Path(config.model).is_file():
-            raise UserError(f"model {config.model} does not exist")
-        return OnnxSegmenter.load(config.model)
+    if model is not None:
+        if not Path(model).is_file():
+            raise UserError(f"model {model} does not exist")
+        return OnnxSegmenter.load(model)
     return OnnxSegmenter.default()
 
 
@@ -209,9 +221,12 @@ def check_mission_is_here(items: list, home: tuple[float, float, float], max_dis
     frame = LocalFrame(home[0], home[1])
     nearest = min(math.hypot(*frame.to_local(lat, lon)) for _, lat, lon in positions)
     if nearest > max_distance_m:
-        where = f"{nearest / 1000:.1f} km" if nearest >= 1000 else f"{nearest:.0f} m"
-        raise UserError(f"the mission's nearest waypoint is {where} from the vehicle's home "
+        raise UserError(f"the mission's nearest waypoint is {_distance_text(nearest)} from the vehicle's home "
                         f"({home[0]:.6f}, {home[1]:.6f}): is the mission for another place?")
+
+
+def _distance_text(metres: float) -> str:
+    return f"{metres / 1000:.1f} km" if metres >= 1000 else f"{metres:.0f} m"
 
 
 def versions() -> dict[str, str]:
@@ -280,10 +295,11 @@ class Flight:
 
     async def run(self) -> FlightResult:
         config = self.config
+        check_connection_url(config.connect)  # before the camera and the model: a typo costs nothing
         mission = load_mission(config)
         law, law_source = build_law(config)
         if self.segmenter is None:
-            self.segmenter = await asyncio.get_running_loop().run_in_executor(None, load_segmenter, config)
+            self.segmenter = await asyncio.get_running_loop().run_in_executor(None, load_segmenter, config.model)
         self.law, self.law_source = law, law_source
         limits = SafetyLimits(nominal=law.nominal, q=law.q, vehicle_max_mps=config.max_speed_mps,
                               max_flight_time_s=config.max_flight_time_s,

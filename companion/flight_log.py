@@ -84,7 +84,7 @@ class FlightLogWriter:
             if not fh.closed:
                 fh.close()
 
-    def __enter__(self) -> "FlightLogWriter":
+    def __enter__(self) -> FlightLogWriter:
         return self
 
     def __exit__(self, *exc) -> None:

@@ -60,6 +60,18 @@ class LinkConfig:
 
 # --- pure parts -------------------------------------------------------------------------------------------
 
+# What MAVSDK's add_any_connection takes (udp:// and tcp:// are its deprecated spellings).
+CONNECTION_SCHEMES = ("udpin", "udpout", "udp", "tcpin", "tcpout", "tcp", "serial", "serial_flowcontrol", "raw")
+CONNECTION_FORMS = "udpin://0.0.0.0:14540, udpout://HOST:PORT, tcpout://HOST:PORT, serial:///dev/ttyACM0:921600"
+
+
+def check_connection_url(url: str) -> None:
+    """A LinkError for a URL MAVSDK would refuse by scheme (it also prints its own line to stderr then)."""
+    scheme, sep, rest = url.partition("://")
+    if not sep or scheme.lower() not in CONNECTION_SCHEMES or (not rest and scheme.lower() != "raw"):
+        raise LinkError(f"cannot open MAVLink connection {url!r}: unknown form (forms: {CONNECTION_FORMS})")
+
+
 
 @dataclass(frozen=True)
 class PositionSample:
@@ -307,16 +319,16 @@ class VehicleLink:
         from mavsdk.asyncio.plugins.mission_raw import MissionRawAsync
         from mavsdk.asyncio.plugins.telemetry import TelemetryAsync
 
-        _route_mavsdk_logs()
         url = self.config.url
+        check_connection_url(url)
+        _route_mavsdk_logs()
         self._mavsdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
         try:
             await asyncio.wait_for(self._mavsdk.add_any_connection(url), self.config.connect_timeout_s)
         except (MavsdkConnectionError, TimeoutError) as exc:
             await self.close()
             raise LinkError(f"cannot open MAVLink connection {url!r}: {exc or 'timed out'} (forms: "
-                            f"udpin://0.0.0.0:14540, udpout://HOST:PORT, tcpout://HOST:PORT, "
-                            f"serial:///dev/ttyACM0:921600)") from None
+                            f"{CONNECTION_FORMS})") from None
         system = await self._mavsdk.first_autopilot(timeout_s=self.config.connect_timeout_s)
         if system is None:
             await self.close()

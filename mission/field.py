@@ -79,6 +79,8 @@ def load_outline(path: str | Path) -> Field:
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in OUTLINE_SUFFIXES:
+        if not path.exists():  # a typo in the name: say so, not that the (missing) type is unknown
+            raise FieldError(f"{path}: no such file")
         raise FieldError(
             f"{path}: unknown outline file type {suffix or '(none)'!r}; use one of {', '.join(OUTLINE_SUFFIXES)}"
         )

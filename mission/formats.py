@@ -48,6 +48,8 @@ def read_mission(path: str | Path) -> Mission:
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in SUFFIXES:
+        if not path.exists():  # a typo in the name: say so, not that the (missing) type is unknown
+            raise MissionError(f"{path}: no such file")
         raise MissionError(f"{path}: unknown mission file type {suffix or '(none)'!r}; use .plan or .waypoints")
     try:
         text = path.read_text(encoding="utf-8-sig")

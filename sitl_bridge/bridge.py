@@ -23,7 +23,7 @@ from pathlib import Path
 from mission.camera import CameraModel
 from mission.errors import UserError
 from mission.frame_stream import DEFAULT_CAMERA_URL, encode_frame
-from sitl_bridge.camera import CameraEmulator, CameraPose
+from sitl_bridge.camera import CameraEmulator, CameraPose, frame_blur_px, frame_gsd_m
 from sitl_bridge.camera_stream import CameraStreamServer
 from sitl_bridge.clock import DEFAULT_LOCKSTEP_SPEEDUP, ClockMode, SimClock
 from sitl_bridge.links import load_signing_key, parse_link_url
@@ -263,15 +263,6 @@ class Bridge:
             return True
         return False
 
-    def _blur_px(self, speed: float, alt: float) -> float:
-        if not self.config.blur:
-            return 0.0
-        from mission.motion_blur import blur_length_px
-
-        gsd = self.config.camera.gsd_m * max(alt, 1e-3) / self.config.camera.altitude_m
-        exposure = self.config.exposure_s
-        return round(blur_length_px(speed, exposure_s=exposure, gsd_m=gsd if exposure else None), 3)
-
     def _maybe_take_frame(self):
         """At a frame instant: render, stream and announce a frame. In lockstep, returns (clients, seq)
         to wait for."""
@@ -291,14 +282,15 @@ class Bridge:
         seq = self._frame_seq
         self._frame_seq += 1
         self.frames_taken += 1
+        camera = self.config.camera
         header = {
             "seq": seq, "t": round(state.t, 6), "lat": lat, "lon": lon, "alt": alt, "yaw": yaw_deg,
             "speed": speed, "roll": math.degrees(state.roll), "pitch": math.degrees(state.pitch),
             "vn": state.vel_north, "ve": state.vel_east, "vd": -state.climb,
-            "course": math.degrees(state.course) % 360.0, "gsd_m": self.config.camera.gsd_m * alt
-            / self.config.camera.altitude_m, "mode": vehicle.navigator.mode.name,
-            "mission_seq": vehicle.navigator.current_seq, "source": "overfomo-sitl",
-            "blur_px": self._blur_px(speed, alt),
+            "course": math.degrees(state.course) % 360.0, "gsd_m": frame_gsd_m(camera, alt),
+            "mode": vehicle.navigator.mode.name, "mission_seq": vehicle.navigator.current_seq,
+            "source": "overfomo-sitl",
+            "blur_px": round(frame_blur_px(camera, speed, alt, self.config.exposure_s), 3) if self.config.blur else 0.0,
         }
         receivers = self.camera_server.broadcast(encode_frame(header, image, self.config.frame_encoding))
         self.protocol.camera_image_captured(seq, lat, lon, alt, yaw_deg)

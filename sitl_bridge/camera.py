@@ -128,6 +128,17 @@ def frame_matrix(transform, crs: CRS, pose: CameraPose, camera: CameraModel,
     return (pixel_from_crs @ crs_from_frame)[:2]
 
 
+def frame_gsd_m(camera: CameraModel, alt: float) -> float:
+    """The ground sampling distance of a frame taken `alt` metres up (it scales with the height; on the
+    ground, the camera's nominal one)."""
+    return camera.gsd_m * alt / camera.altitude_m if alt > 0 else camera.gsd_m
+
+
+def frame_blur_px(camera: CameraModel, speed_mps: float, alt: float, exposure_s: float | None = None) -> float:
+    """The motion-blur length of a frame: the paper's law, or speed x exposure / GSD at the frame's GSD."""
+    return blur_length_px(speed_mps, exposure_s=exposure_s, gsd_m=frame_gsd_m(camera, alt) if exposure_s else None)
+
+
 def render_frame(mosaic: np.ndarray, transform, crs: CRS, pose: CameraPose, camera: CameraModel, *,
                  blur: bool = True, exposure_s: float | None = None,
                  to_raster: Transformer | None = None) -> np.ndarray:
@@ -140,9 +151,7 @@ def render_frame(mosaic: np.ndarray, transform, crs: CRS, pose: CameraPose, came
                            flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
                            borderMode=cv2.BORDER_CONSTANT, borderValue=(0, 0, 0))
     if blur:
-        gsd = camera.gsd_m * pose.alt / camera.altitude_m if pose.alt > 0 else camera.gsd_m
-        length = blur_length_px(pose.speed_mps, exposure_s=exposure_s, gsd_m=gsd if exposure_s else None)
-        frame = motion_blur(frame, length)
+        frame = motion_blur(frame, frame_blur_px(camera, pose.speed_mps, pose.alt, exposure_s))
     return frame
 
 
@@ -171,7 +180,7 @@ class CameraEmulator:
 
     def level_for(self, alt: float) -> Mosaic:
         """The coarsest reduction of the mosaic whose GSD is still at most the frame's at `alt`."""
-        frame_gsd = self.camera.gsd_m * max(alt, 1e-3) / self.camera.altitude_m
+        frame_gsd = frame_gsd_m(self.camera, alt)
         level = 0
         while self.mosaic.gsd_m * 2 ** (level + 1) <= frame_gsd * 1.0001 and min(self._levels[level].image.shape[:2]) > 16:
             if level + 1 == len(self._levels):

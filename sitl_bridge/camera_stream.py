@@ -40,10 +40,6 @@ class CameraStreamServer:
     def url(self) -> str:
         return f"tcp://{self.host}:{self.port}"
 
-    @property
-    def has_clients(self) -> bool:
-        return any(not c.closed for c in self._clients)
-
     async def start(self) -> None:
         self._server = await asyncio.start_server(self._on_client, self.host, self.port)
         self.port = self._server.sockets[0].getsockname()[1]

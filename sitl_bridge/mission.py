@@ -272,7 +272,7 @@ class MissionTransfer:
         fields = dict(item.fields(), target_system=partner[0], target_component=partner[1],
                       current=1 if (mission_type == TYPE_MISSION and seq == self.current_seq) else 0)
         if legacy:
-            fields["x"], fields["y"] = item.x / 1e7, item.y / 1e7
+            fields["x"], fields["y"] = item.lat, item.lon  # MISSION_ITEM: float degrees
             return [Outgoing("MISSION_ITEM", fields)]
         return [Outgoing("MISSION_ITEM_INT", fields)]
 

@@ -15,6 +15,7 @@ from companion.link import (
     PositionSample,
     VehicleClock,
     VehicleLink,
+    check_connection_url,
     mission_differences,
     parse_global_position_int,
     to_mavsdk_item,
@@ -127,3 +128,15 @@ def test_a_malformed_connection_url_is_a_clear_error():
 
     with pytest.raises(LinkError, match="cannot open MAVLink connection"):
         asyncio.run(asyncio.wait_for(run(), 15))
+
+
+@pytest.mark.parametrize("url", ["udpin://0.0.0.0:14540", "udpout://127.0.0.1:14550", "tcpout://10.0.0.2:5760",
+                                 "serial:///dev/ttyACM0:921600", "UDPIN://0.0.0.0:14540", "raw://"])
+def test_connection_urls_mavsdk_takes_pass(url):
+    check_connection_url(url)
+
+
+@pytest.mark.parametrize("url", ["bogus", "udpin:/0.0.0.0:14540", "http://x:1", "udpin://", ""])
+def test_connection_urls_mavsdk_refuses_are_one_clear_error(url):
+    with pytest.raises(LinkError, match="unknown form .*udpin://0.0.0.0:14540"):
+        check_connection_url(url)

@@ -40,22 +40,22 @@ def register(subparsers) -> None:
             "Use fields the model never saw in training. Fly with `overfomo fly --law-config OUT`."
         ),
     )
-    parser.add_argument("--model", type=Path, default=None,
+    parser.add_argument("--model", type=Path, default=None, metavar="ONNX",
                         help="the segmentation model (NAME.onnx with NAME.json beside it); default: the shipped model")
     parser.add_argument("--fields", type=Path, nargs="+", required=True, metavar="DIR",
                         help="held-out field folders, each with an orthomosaic.tif")
-    parser.add_argument("--nominal", type=float, required=True, help="nominal survey speed, m/s")
-    parser.add_argument("--q", type=float, default=1.0, help="speed adaptation range q, m/s (default 1)")
-    parser.add_argument("--out", type=Path, required=True, help="the law file to write (TOML)")
-    parser.add_argument("--frames-per-field", type=int, default=10, help="frames sampled per field (default 10)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the frame poses (default 0)")
-    parser.add_argument("--steps", type=int, default=2,
+    parser.add_argument("--nominal", type=float, required=True, metavar="M/S", help="nominal survey speed, m/s")
+    parser.add_argument("--q", type=float, default=1.0, metavar="M/S", help="speed adaptation range q, m/s (default 1)")
+    parser.add_argument("--out", type=Path, required=True, metavar="TOML", help="the law file to write (TOML)")
+    parser.add_argument("--frames-per-field", type=int, default=10, metavar="N", help="frames sampled per field (default 10)")
+    parser.add_argument("--seed", type=int, default=0, metavar="N", help="seed of the frame poses (default 0)")
+    parser.add_argument("--steps", type=int, default=2, metavar="N",
                         help="speeds measured on each side of the nominal (default 2: s-q, s-q/2, s, s+q/2, s+q)")
-    parser.add_argument("--exposure-ms", type=float, default=None,
+    parser.add_argument("--exposure-ms", type=float, default=None, metavar="MS",
                         help="use the physical blur L = v t_exp / GSD instead of the paper's L = 2 v - 3 px")
     parser.add_argument("--cr-points", type=float, nargs=3, default=None, metavar=("BARE", "MID", "PEAK"),
                         help="g1's cr key points (default: the paper's 0 0.15 0.40)")
-    parser.add_argument("--w1-fraction", type=float, default=0.5,
+    parser.add_argument("--w1-fraction", type=float, default=0.5, metavar="F",
                         help="w1's half-width as a share of the distance from the break-point to the nearer "
                              "cl end (default 0.5)")
     parser.set_defaults(handler=run)
@@ -163,12 +163,6 @@ def _check_args(args: argparse.Namespace) -> list:
     return fields
 
 
-def _load_segmenter(model: Path | None):
-    from companion.perception import Segmenter
-
-    return Segmenter.default() if model is None else Segmenter.load(model)
-
-
 def calibrate(segmenter: Any, frames: list[np.ndarray], *, nominal: float, q: float, steps: int = 2,
               blur_length=None, cr_points=None, w1_fraction: float = 0.5, metrics=None, progress=None):
     """Measure and fit: returns (sweep, key points). The command's core, without files."""
@@ -236,6 +230,7 @@ def run(args: argparse.Namespace) -> int:
     fields = _check_args(args)
     from tqdm import tqdm
 
+    from companion.app import load_segmenter
     from companion.speed_law import LawConfig, save_law_config
     from mission.motion_blur import blur_length_px
 
@@ -244,7 +239,7 @@ def run(args: argparse.Namespace) -> int:
     frames: list[np.ndarray] = []
     for folder in tqdm(fields, desc="sampling frames", unit="field", file=sys.stderr, leave=False):
         frames.extend(sample_frames(folder.orthomosaic, count=args.frames_per_field, rng=rng, camera=camera))
-    segmenter = _load_segmenter(args.model)
+    segmenter = load_segmenter(args.model)
     if args.exposure_ms is None:
         blur_length, blur_model = blur_length_px, "paper: L = max(1, 2 v - 3) px"
     else:

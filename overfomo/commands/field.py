@@ -4,38 +4,18 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from pathlib import Path
 
 from mission.errors import UserError
+from overfomo.commands import _args
 
 DEFAULT_ORIGIN = (50.6146, 6.9898)  # Campus Klein-Altendorf, Rheinbach: where the WeedMap fields are
 
 
 def parse_size(text: str) -> tuple[float, float]:
-    """'40x60' -> (40.0, 60.0): width east-west by height north-south, metres."""
-    parts = text.lower().replace("×", "x").split("x")
-    try:
-        width, height = (float(p) for p in parts)
-    except ValueError:
-        raise UserError(f"--size must look like WIDTHxHEIGHT in metres (e.g. 40x60), got {text!r}") from None
-    if not (math.isfinite(width) and math.isfinite(height) and width > 0 and height > 0):
-        raise UserError(f"--size must be positive metres, got {text!r}")
-    return width, height
-
-
-def parse_origin(text: str) -> tuple[float, float]:
-    """'50.61,6.99' -> (50.61, 6.99): the field centre, WGS84 degrees."""
-    parts = text.split(",")
-    try:
-        lat, lon = (float(p) for p in parts)
-    except ValueError:
-        raise UserError(f"--origin must look like LAT,LON in degrees (e.g. 50.6146,6.9898), got {text!r}") from None
-    from mission.geodesy import check_lat_lon
-
-    check_lat_lon(lat, lon)
-    return lat, lon
+    """'40x60' -> (40.0, 60.0): width east-west by height north-south, metres (`overfomo train` uses it too)."""
+    return _args.parse_size(text, "--size", unit="metres", example="40x60")
 
 
 def register(subparsers) -> None:
@@ -62,13 +42,13 @@ def register(subparsers) -> None:
         ),
         epilog="Example: overfomo field synth --seed 7 --out fields/seed7 --size 40x60",
     )
-    synth.add_argument("--seed", type=int, required=True, help="random seed (non-negative integer)")
-    synth.add_argument("--out", type=Path, required=True, help="output folder (must not exist, or be empty)")
-    synth.add_argument("--size", default="40x60", help="WIDTHxHEIGHT in metres, east-west by north-south "
+    synth.add_argument("--seed", type=int, required=True, metavar="N", help="random seed (non-negative integer)")
+    synth.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder (must not exist, or be empty)")
+    synth.add_argument("--size", default="40x60", metavar="WxH", help="WIDTHxHEIGHT in metres, east-west by north-south "
                        "(default 40x60)")
-    synth.add_argument("--origin", default=f"{DEFAULT_ORIGIN[0]},{DEFAULT_ORIGIN[1]}",
+    synth.add_argument("--origin", default=f"{DEFAULT_ORIGIN[0]},{DEFAULT_ORIGIN[1]}", metavar="LAT,LON",
                        help="field centre as LAT,LON in degrees (default %(default)s)")
-    synth.add_argument("--gsd", type=float, default=0.01, help="ground sampling distance, m/px (default 0.01)")
+    synth.add_argument("--gsd", type=float, default=0.01, metavar="M", help="ground sampling distance, m/px (default 0.01)")
     synth.add_argument("--no-progress", action="store_true", help="no progress bar")
     synth.set_defaults(handler=_synth)
 
@@ -89,7 +69,7 @@ def _synth(args) -> int:
     if args.seed < 0:
         raise UserError(f"--seed must be a non-negative integer, got {args.seed}")
     size = parse_size(args.size)
-    origin = parse_origin(args.origin)
+    origin = _args.parse_lat_lon(args.origin, "--origin")
     out = write_synthetic_field(args.out, seed=args.seed, size_m=size, origin=origin, gsd_m=args.gsd,
                                 progress=not args.no_progress)
     meta = json.loads((out / "field.json").read_text())

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from mission.errors import UserError
+from overfomo.commands._args import parse_lat_lon, parse_size
 
 DESCRIPTION = """\
 Plan a coverage survey of a field and write it as a mission file.
@@ -16,24 +17,6 @@ whole field minus its holes and no leg leaves the field or crosses a hole. The m
 altitude, one DO_CHANGE_SPEED to the nominal speed, the waypoints (altitude relative to home), return to
 launch. The output type follows the extension: .plan (QGroundControl) or .waypoints (QGC WPL 110).
 """
-
-
-def _lat_lon(text: str) -> tuple[float, float]:
-    try:
-        lat, lon = (float(v) for v in text.split(","))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected LAT,LON in degrees, got {text!r}") from None
-    if not (-90 <= lat <= 90 and -180 <= lon <= 180):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a WGS84 LAT,LON (lat in [-90, 90], lon in [-180, 180])")
-    return lat, lon
-
-
-def _image_size(text: str) -> tuple[int, int]:
-    try:
-        width, height = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected WxH in pixels, e.g. 640x480, got {text!r}") from None
-    return width, height
 
 
 def register(subparsers) -> None:
@@ -50,13 +33,13 @@ def register(subparsers) -> None:
     p.add_argument("--hfov", type=float, default=None, metavar="DEG",
                    help="camera horizontal field of view across the track (default: 47.92, an 8.89 m footprint "
                         "at 10 m)")
-    p.add_argument("--image", type=_image_size, default=None, metavar="WxH",
+    p.add_argument("--image", default=None, metavar="WxH",
                    help="image size in pixels, W across the track (default: 640x480)")
     p.add_argument("--frame-rate", type=float, default=1.0, metavar="HZ",
                    help="camera frame rate, for the frame count (default: %(default)s)")
     p.add_argument("--nominal-speed", type=float, default=3.0, metavar="M/S",
                    help="survey ground speed, the DO_CHANGE_SPEED item (default: %(default)s)")
-    p.add_argument("--start", type=_lat_lon, default=None, metavar="LAT,LON",
+    p.add_argument("--start", default=None, metavar="LAT,LON",
                    help="take-off point; the path starts at its end nearer this (default: the path's start)")
     p.add_argument("--heading", type=float, default=None, metavar="DEG",
                    help="lane direction, degrees clockwise from north (default: chosen for the fewest turns)")
@@ -78,11 +61,13 @@ def run(args) -> int:
         raise UserError(f"{out}: unknown mission file type {out.suffix or '(none)'!r}; use .plan or .waypoints")
     if not out.parent.is_dir():
         raise UserError(f"{out}: cannot write: folder {out.parent} does not exist")
+    image = parse_size(args.image, "--image", unit="pixels", example="640x480", integer=True) if args.image else None
+    start = parse_lat_lon(args.start, "--start") if args.start else None
     if not (args.nominal_speed > 0):
         raise UserError(f"--nominal-speed must be positive, got {args.nominal_speed}")
     camera_kwargs = {"altitude_m": args.altitude, "side_overlap": args.overlap, "frame_rate_hz": args.frame_rate}
-    if args.image is not None:
-        camera_kwargs["width_px"], camera_kwargs["height_px"] = args.image
+    if image is not None:
+        camera_kwargs["width_px"], camera_kwargs["height_px"] = image
     if args.hfov is not None:
         camera_kwargs["hfov_deg"] = args.hfov
     camera = CameraModel(**camera_kwargs)
@@ -93,12 +78,12 @@ def run(args) -> int:
 
     source = Path(args.field)
     field = load_field_dir(source).field if source.is_dir() else load_outline(source)
-    plan = plan_coverage(field, camera=camera, planner=args.planner, heading_deg=args.heading, start=args.start,
+    plan = plan_coverage(field, camera=camera, planner=args.planner, heading_deg=args.heading, start=start,
                          nominal_speed_mps=args.nominal_speed)
     if plan.legs_outside:
         raise UserError(f"field {field.name!r}: {len(plan.legs_outside)} legs would leave the field or cross a "
                         "hole; try another --heading")
-    mission = build_mission(plan, field, nominal_speed=args.nominal_speed, camera=camera, home=args.start)
+    mission = build_mission(plan, field, nominal_speed=args.nominal_speed, camera=camera, home=start)
     write_mission(mission, out)
 
     seconds = plan.flight_time_s(args.nominal_speed)

@@ -7,6 +7,7 @@ import math
 import sys
 
 from mission.errors import UserError
+from overfomo.commands._args import EXAMPLE_LAT_LON, positive_number, split_numbers
 
 DEFAULT_MAVLINK = "udpout://127.0.0.1:14540"
 DEFAULT_CAMERA = "tcp://127.0.0.1:5600"
@@ -14,29 +15,19 @@ DEFAULT_CAMERA = "tcp://127.0.0.1:5600"
 
 def parse_home(text: str) -> tuple[float, float, float | None]:
     """'LAT,LON' or 'LAT,LON,ALT' (ALT: metres above mean sea level)."""
-    parts = text.split(",")
-    try:
-        values = [float(p) for p in parts]
-    except ValueError:
-        values = []
-    if len(values) not in (2, 3):
-        raise UserError(f"--home must look like LAT,LON or LAT,LON,ALT_AMSL (e.g. 50.6146,6.9898), got {text!r}")
+    values = split_numbers(text)
+    if values is None or len(values) not in (2, 3):
+        raise UserError(f"--home must look like LAT,LON or LAT,LON,ALT_AMSL (e.g. {EXAMPLE_LAT_LON}), got {text!r}")
     from mission.geodesy import check_lat_lon
 
     check_lat_lon(values[0], values[1])
-    if len(values) == 3 and not math.isfinite(values[2]):
-        raise UserError(f"--home altitude must be a number, got {parts[2]!r}")
     return values[0], values[1], values[2] if len(values) == 3 else None
 
 
 def parse_wind(text: str) -> tuple[float, float]:
     """'SPEED' or 'SPEED,FROM_DEG': m/s, and the direction the wind blows from (clockwise from north)."""
-    parts = text.split(",")
-    try:
-        values = [float(p) for p in parts]
-    except ValueError:
-        values = []
-    if len(values) not in (1, 2) or not all(math.isfinite(v) for v in values) or values[0] < 0:
+    values = split_numbers(text)
+    if values is None or len(values) not in (1, 2) or values[0] < 0:
         raise UserError(f"--wind must look like SPEED or SPEED,FROM_DEG (e.g. 4,270 for 4 m/s from the west), "
                         f"got {text!r}")
     return values[0], (values[1] % 360.0 if len(values) == 2 else 0.0)
@@ -51,16 +42,6 @@ def parse_param(text: str) -> tuple[str, float]:
     if not sep or not name or not math.isfinite(number):
         raise UserError(f"--param must look like NAME=VALUE (e.g. MPC_XY_VEL_MAX=8), got {text!r}")
     return name.strip().upper(), number
-
-
-def _positive(text: str, what: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        value = math.nan
-    if not (math.isfinite(value) and value > 0):
-        raise UserError(f"{what} must be a positive number, got {text!r}")
-    return value
 
 
 def register(subparsers) -> None:
@@ -135,11 +116,11 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--gps-noise must be a non-negative number of metres, got {args.gps_noise!r}")
     camera = CameraModel()
     if args.frame_rate:
-        camera = replace(camera, frame_rate_hz=_positive(args.frame_rate, "--frame-rate"))
+        camera = replace(camera, frame_rate_hz=positive_number(args.frame_rate, "--frame-rate"))
     if args.lockstep:
         mode, speedup = ClockMode.LOCKSTEP, None
     elif args.speedup:
-        mode, speedup = ClockMode.SPEEDUP, _positive(args.speedup, "--speedup")
+        mode, speedup = ClockMode.SPEEDUP, positive_number(args.speedup, "--speedup")
     else:
         mode, speedup = ClockMode.REALTIME, None
     config = BridgeConfig(
@@ -149,16 +130,15 @@ def run(args: argparse.Namespace) -> int:
         mavlink_url=args.mavlink, gcs_url=args.gcs, camera_url=args.camera,
         clock=mode, speedup=speedup, seed=args.seed, wind_speed=wind_speed, wind_from_deg=wind_from,
         gps_noise_m=gps_noise, camera=camera,
-        exposure_s=_positive(args.exposure, "--exposure") if args.exposure else None,
+        exposure_s=positive_number(args.exposure, "--exposure") if args.exposure else None,
         blur=not args.no_blur, frame_encoding=args.encoding, params=dict(parse_param(p) for p in args.param),
         signing_key_file=args.signing_key, exit_on_landed=args.exit_on_landed,
-        max_sim_time_s=_positive(args.max_sim_time, "--max-sim-time") if args.max_sim_time else None,
+        max_sim_time_s=positive_number(args.max_sim_time, "--max-sim-time") if args.max_sim_time else None,
     )
-    try:
-        config.camera  # noqa: B018 - CameraModel validated above; the bridge validates the rest
-        from mission.frame_stream import parse_tcp_url
+    from mission.frame_stream import parse_tcp_url
 
-        parse_tcp_url(args.camera)
+    try:
+        parse_tcp_url(args.camera)  # the bridge validates the rest of the config
     except ValueError as exc:
         raise UserError(str(exc)) from None
     bridge = Bridge(config, on_ready=lambda line: print(line, file=sys.stderr, flush=True))
