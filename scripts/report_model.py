@@ -24,6 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from companion.perception import DEFAULT_MODEL, Segmenter, frame_metrics, softmax_hwc  # noqa: E402
 from companion.speed_law import KeyPoints, g_value  # noqa: E402
 from ground_tools.calibration import (  # noqa: E402
+    band_edge_g,
     calibrate_key_points,
     calibration_speeds,
     expected_calibration_error,
@@ -141,36 +142,51 @@ def main() -> int:
                   ece_before=ece_before, ece_after=ece_after, cl_falls_before=falls_before,
                   cl_falls_after=falls_after, frames_where_cl_falls=share)
 
-    # The calibrated law at each nominal speed, and G on a typical vegetated frame at nominal -/+ q.
-    covers = [frame_metrics(softmax_hwc(cache.onboard(i, 1.0), temperature))[0] for i in range(len(frames))]
+    # The calibrated law at each nominal speed, and G on a typical vegetated frame at nominal -/+ q: the
+    # vegetated frame (cr >= 0.15) whose cl across the calibration speeds lies nearest the mean cl.
+    def onboard_metrics(index: int, speed: float) -> tuple[float, float]:
+        return frame_metrics(softmax_hwc(cache.onboard(index, blur_length_px(speed)), temperature))
+
+    covers = [onboard_metrics(i, 2.0)[0] for i in range(len(frames))]
     vegetated = [i for i, cr in enumerate(covers) if cr >= 0.15] or list(range(len(frames)))
-    typical = sorted(vegetated, key=lambda i: covers[i])[len(vegetated) // 2]
     report["law"] = []
-    print(f"\ntypical vegetated frame: #{typical}, cr {covers[typical]:.3f} (median of the {len(vegetated)} frames "
-          "with cr >= 0.15)")
-    print("| nominal | key points cl (lo, mid, hi) | w1 half-width | G at nominal + q | G at nominal - q | "
-          "paper law: G at + q, - q |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    print("\n| nominal | key points cl (lo, mid, hi) | w1 half-width | typical frame (cr) | G at nominal + q | "
+          "G at nominal - q | G, mean-cl frame at cr 0.25: + q, - q | paper law on the typical frame: + q, - q | "
+          "key points from vegetated frames: cl (lo, mid, hi); G on the typical frame at + q, - q |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for nominal in (float(v) for v in args.nominals.split(",")):
         speeds = calibration_speeds(nominal, args.q)
-        cl_by_speed = {}
-        for speed in speeds:
-            length = blur_length_px(speed)
-            cl_by_speed[speed] = float(np.mean([
-                frame_metrics(softmax_hwc(cache.onboard(i, length), temperature))[1] for i in range(len(frames))
-            ]))
+        cl_table = np.array([[onboard_metrics(i, v)[1] for v in speeds] for i in range(len(frames))])
+        # Calibrated as `overfomo calibrate-law` does (all frames), and on the vegetated frames alone.
+        veg_mean = cl_table[vegetated].mean(axis=0)
+        cl_by_speed = {v: float(c) for v, c in zip(speeds, cl_table.mean(axis=0), strict=True)}
+        cl_by_speed_veg = {v: float(c) for v, c in zip(speeds, veg_mean, strict=True)}
         key_points = calibrate_key_points(cl_by_speed, nominal=nominal, q=args.q)
+        typical = min(vegetated, key=lambda i: float(np.abs(cl_table[i] - veg_mean).sum()))
+        try:
+            veg_points = calibrate_key_points(cl_by_speed_veg, nominal=nominal, q=args.q)
+        except Exception as exc:  # noqa: BLE001 - report why, keep the rest of the table
+            veg_points, veg_error = None, str(exc)
         g = {}
         for name, speed in (("fast", nominal + args.q), ("slow", nominal - args.q)):
-            cr, cl = frame_metrics(softmax_hwc(cache.onboard(typical, blur_length_px(speed)), temperature))
-            g[name] = (g_value(cr, cl, key_points), g_value(cr, cl, KeyPoints.paper()), cr, cl)
+            cr, cl = onboard_metrics(typical, speed)
+            g[name] = (g_value(cr, cl, key_points), g_value(cr, cl, KeyPoints.paper()), cr, cl,
+                       g_value(cr, cl, veg_points) if veg_points else float("nan"))
+        edge = band_edge_g(key_points, cl_by_speed, nominal=nominal, q=args.q)
         print(f"| {nominal:g} m/s | {', '.join(f'{v:.4f}' for v in key_points.cl_points)} | "
-              f"{key_points.w1_half_width:.4f} | {g['fast'][0]:+.3f} | {g['slow'][0]:+.3f} | "
-              f"{g['fast'][1]:+.3f}, {g['slow'][1]:+.3f} |")
+              f"{key_points.w1_half_width:.4f} | #{typical} ({covers[typical]:.2f}) | {g['fast'][0]:+.3f} | "
+              f"{g['slow'][0]:+.3f} | {edge['fast']:+.3f}, {edge['slow']:+.3f} | "
+              f"{g['fast'][1]:+.3f}, {g['slow'][1]:+.3f} | "
+              + (f"{', '.join(f'{v:.4f}' for v in veg_points.cl_points)}; {g['fast'][4]:+.3f}, {g['slow'][4]:+.3f} |"
+                 if veg_points else f"not calibratable: {veg_error} |"))
         report["law"].append({"nominal": nominal, "q": args.q, "cl_by_speed": cl_by_speed,
-                              "key_points": key_points.as_dict(), "G_fast": g["fast"][0], "G_slow": g["slow"][0],
+                              "key_points": key_points.as_dict(), "typical_frame": typical,
+                              "G_fast": g["fast"][0], "G_slow": g["slow"][0], "band_edge_G": edge,
                               "G_fast_paper": g["fast"][1], "G_slow_paper": g["slow"][1],
-                              "frame_fast": g["fast"][2:], "frame_slow": g["slow"][2:]})
+                              "frame_fast": g["fast"][2:4], "frame_slow": g["slow"][2:4],
+                              "vegetated_cl_by_speed": cl_by_speed_veg,
+                              "vegetated_key_points": veg_points.as_dict() if veg_points else None,
+                              "G_fast_vegetated_points": g["fast"][4], "G_slow_vegetated_points": g["slow"][4]})
     if args.json:
         args.json.write_text(json.dumps(report, indent=2) + "\n")
     return 0

@@ -176,3 +176,19 @@ def test_metrics_at_the_onboard_resolution(tiny_model, tmp_path, frame):
     assert half.metrics(frame) == pytest.approx(frame_metrics(full.probabilities(small)))
     assert full.metrics(frame) == pytest.approx(frame_metrics(full.probabilities(frame)))
     assert half.probabilities(frame).shape == (48, 64, 3)  # probabilities stay at full resolution
+
+
+def test_the_shipped_default_model_segments_a_synthetic_frame():
+    from mission.synth import synthesize
+
+    segmenter = Segmenter.default()
+    metadata = segmenter.info.raw
+    assert metadata["architecture"] == "unet-efficientnet-b1"
+    assert segmenter.temperature != 1.0 and "temperature_fit" in metadata  # calibrated before shipping
+    image, labels, _ = synthesize(1900, 640, 480, 0.0139)  # a held-out seed, camera GSD
+    probs = segmenter.probabilities(image)
+    pred = probs.argmax(axis=2)
+    crop_iou = np.logical_and(pred == 1, labels == 1).sum() / np.logical_or(pred == 1, labels == 1).sum()
+    assert crop_iou > 0.6
+    cr, cl = segmenter.metrics(image)
+    assert abs(cr - (labels > 0).mean()) < 0.1 and 0.5 < cl <= 1.0

@@ -52,6 +52,7 @@ class TrainConfig:
     precision: str = "bf16"  # "bf16" autocast (AMX on recent Xeons, 3x faster here) or "fp32"
     threads: int = 2
     resume: bool = False
+    stop_after_epoch: int | None = None  # end this invocation after that epoch (resume later)
     export_name: str = "model.onnx"
     command: str = ""  # the command line, recorded in the exported metadata
 
@@ -266,7 +267,8 @@ def train(config: TrainConfig, *, progress: bool = True) -> dict:
     dice = smp.losses.DiceLoss(mode="multiclass")
     total_steps = config.epochs * config.steps_per_epoch
     model.train()
-    for epoch in range(start_epoch, config.epochs):
+    last_epoch = config.epochs if config.stop_after_epoch is None else min(config.epochs, config.stop_after_epoch)
+    for epoch in range(start_epoch, last_epoch):
         rng = np.random.default_rng([config.seed, epoch])  # per-epoch stream: a resumed run draws the same crops
         started, losses = time.monotonic(), []
         bar = tqdm(range(config.steps_per_epoch), desc=f"epoch {epoch + 1}/{config.epochs}", disable=not progress,

@@ -100,6 +100,10 @@ def register(subparsers) -> None:
     parser.add_argument("--val-fraction", type=float, default=0.15)
     parser.add_argument("--blur-probability", type=float, default=0.5,
                         help="share of crops blurred vertically by 1-9 px (default 0.5)")
+    parser.add_argument("--weed-focus", type=float, default=0.1,
+                        help="share of crops centred on a weed pixel (default 0.1)")
+    parser.add_argument("--stop-after", type=_positive_int, metavar="EPOCH",
+                        help="stop after this epoch (the schedule still spans --epochs); continue with --resume")
     parser.add_argument("--precision", choices=("bf16", "fp32"), default="bf16",
                         help="bf16 autocast (default; ~3x faster on CPUs with AMX) or fp32")
     parser.add_argument("--threads", type=_positive_int, default=2, help="torch CPU threads (default 2)")
@@ -146,6 +150,8 @@ def run(args) -> int:
                                             args.synthetic_gsd))
     if not data:
         raise UserError("no training data: pass --data DIR (repeatable) and/or --synthetic SEEDS")
+    if not 0 <= args.weed_focus <= 1:
+        raise UserError(f"--weed-focus must be in [0, 1], got {args.weed_focus}")
     if not 0 <= args.blur_probability <= 1:
         raise UserError(f"--blur-probability must be in [0, 1], got {args.blur_probability}")
     config = TrainConfig(
@@ -153,7 +159,9 @@ def run(args) -> int:
         steps_per_epoch=args.steps_per_epoch, batch_size=args.batch_size, learning_rate=args.lr,
         lr_schedule=args.lr_schedule, loss=args.loss, seed=args.seed, exclude_fields=tuple(args.exclude_field),
         val_data=tuple(args.val_data), val_fraction=args.val_fraction,
-        augment=AugmentConfig(crop_px=args.crop, blur_probability=args.blur_probability),
+        augment=AugmentConfig(crop_px=args.crop, blur_probability=args.blur_probability,
+                              weed_focus_probability=args.weed_focus),
+        stop_after_epoch=args.stop_after,
         precision=args.precision, threads=args.threads, resume=args.resume, command=command,
     )
     result = train(config, progress=not args.no_progress)

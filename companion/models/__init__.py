@@ -1,0 +1,1 @@
+"""The shipped default segmentation model (ONNX + metadata + torch weights) and its calibrated law."""
