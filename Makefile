@@ -1,6 +1,6 @@
 # Two commands do everything on a fresh machine:
 #   make demo   set up .venv (no torch) and run the demo on the shipped default field
-#   make test   set up .venv with the training stack and run the whole test suite
+#   make test   set up .venv with the training stack, lint (ruff) and run the whole test suite
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -28,6 +28,7 @@ demo: $(VENV)/.base
 	$(VENV)/bin/overfomo demo
 
 test: $(VENV)/.train
+	$(VENV)/bin/ruff check .
 	$(PY) -m pytest -q
 
 lint: $(VENV)/.train
