@@ -370,7 +370,7 @@ def result_row(spec: FlightSpec, result: dict | None, error: str | None = None) 
         "flight_time_s": flight.get("flight_time_s"), "coverage": (result or {}).get("coverage"),
         "ssim_mean": (result or {}).get("ssim_mean"), "frames": flight.get("frames"),
         "mean_speed_mps": flight.get("mean_speed_mps"), "mean_speed_cmd_mps": flight.get("mean_speed_cmd_mps"),
-        "speed_tracking_error_mps": flight.get("speed_tracking_error_mps"), "status": "ok" if result else "failed",
+        "speed_excess_mps": flight.get("speed_excess_mps"), "status": "ok" if result else "failed",
         "error": error or "",
     }
 
@@ -455,7 +455,7 @@ def run_evaluation(config: EvalConfig, *, fly: FlyStage | None = None,
 
 
 CSV_COLUMNS = ["field", "method", "speed", "q", "ideal", "iou_crop", "iou_weed", "flight_time_s", "coverage",
-               "ssim_mean", "frames", "mean_speed_mps", "mean_speed_cmd_mps", "speed_tracking_error_mps", "status",
+               "ssim_mean", "frames", "mean_speed_mps", "mean_speed_cmd_mps", "speed_excess_mps", "status",
                "error"]
 
 
@@ -607,7 +607,7 @@ def _comparison_views(config: EvalConfig, ctx: EvalContext, specs: list[FlightSp
     return (field_name, speed, views) if views else None
 
 
-def demo_config(out: Path, *, seed: int = 1, size_m=(40.0, 60.0), speed: float = 3.0, jobs: int = 2,
+def demo_config(out: Path, *, seed: int = 1, size_m=(30.0, 40.0), speed: float = 3.0, jobs: int = 2,
                 model: Path | None = None, progress: bool = True) -> EvalConfig:
     """The one-command demo: one synthetic field, STC-PA and OverFOMO (the default law) at one speed."""
     w, h = size_m

@@ -203,7 +203,8 @@ class SitlFlight:
                 # The bridge is gone (exit 0: landed, as asked) before the companion finished: give the
                 # companion time to notice and close its log.
                 try:
-                    return fly.wait(timeout=90 if sitl.returncode == 0 else 30)
+                    # (the companion may first wait out its link-loss timeout, 120 s by default)
+                    return fly.wait(timeout=150 if sitl.returncode == 0 else 30)
                 except subprocess.TimeoutExpired:
                     what = "landed" if sitl.returncode == 0 else f"exited with {sitl.returncode} mid-flight"
                     raise StageError("fly", f"the simulator {what} but the companion did not finish",

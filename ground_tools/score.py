@@ -220,24 +220,17 @@ def flight_summary(flight) -> dict:
     else:
         flight_time, source = None, None
     law = flight.metadata.get("law")
-    # Did the vehicle fly what was commanded? On straight legs (heading steady over three frames) a frame's
-    # speed should match the command sent after the frame before; the median ignores the odd transient.
+    # Did the vehicle obey the commands? It may fly slower than commanded (turns, acceleration) but never
+    # faster: the median excess of a frame's speed over the command sent after the frame before, at the
+    # survey altitude. A mission DO_CHANGE_SPEED item overriding the companion's command shows up here.
     from ground_tools.stitch import camera_of_log
 
     survey_alt = camera_of_log(flight.metadata).altitude_m
-    errors = []
-    for a, b, c in zip(frames, frames[1:], frames[2:], strict=False):
-        yaws = [f.get("yaw") for f in (a, b, c)]
-        if not all(isinstance(v, int | float) for v in yaws) or not isinstance(c.get("speed"), int | float):
-            continue
-        if not all(isinstance(f.get("alt"), int | float) and abs(f["alt"] - survey_alt) < 0.1 * survey_alt
-                   for f in (b, c)):
-            continue  # climbing to the survey altitude
-        steady = all(abs((y2 - y1 + 180.0) % 360.0 - 180.0) < 3.0 for y1, y2 in zip(yaws, yaws[1:], strict=False))
-        if steady and isinstance(b.get("speed_cmd"), int | float):
-            errors.append(abs(float(c["speed"]) - float(b["speed_cmd"])))
+    excess = [max(0.0, float(b["speed"]) - float(a["speed_cmd"])) for a, b in zip(frames, frames[1:], strict=False)
+              if isinstance(a.get("speed_cmd"), int | float) and isinstance(b.get("speed"), int | float)
+              and isinstance(b.get("alt"), int | float) and abs(b["alt"] - survey_alt) < 0.1 * survey_alt]
     return {
-        "speed_tracking_error_mps": float(np.median(errors)) if errors else None,
+        "speed_excess_mps": float(np.median(excess)) if excess else None,
         "flight_time_s": flight_time,
         "flight_time_from": source,
         "frames": len(flight.frames),
@@ -438,11 +431,10 @@ def run_score(run: ScoreRun, *, segmenter: SegmenterLike | None = None) -> dict:
     if flight is not None:
         summary["flight"] = flight_summary(flight)
         summary["frames_used"] = frames_used
-        tracking = summary["flight"]["speed_tracking_error_mps"]
-        if tracking is not None and tracking > 0.3:
-            problems.append(f"the vehicle did not fly the commanded speeds: median |measured - commanded| = "
-                            f"{tracking:.2f} m/s over the survey (a mission speed item overriding the "
-                            "companion's commands?)")
+        excess = summary["flight"]["speed_excess_mps"]
+        if excess is not None and excess > 0.3:
+            problems.append(f"the vehicle flew faster than commanded: median excess {excess:.2f} m/s over the "
+                            "survey (a mission speed item overriding the companion's commands?)")
     summary["problems"] = problems
     run.out_dir.mkdir(parents=True, exist_ok=True)
     if source.is_dir():

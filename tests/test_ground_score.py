@@ -128,7 +128,7 @@ def test_score_refuses_a_missing_source(field, tmp_path):
     assert cli.returncode == 2 and "does not exist" in cli.stderr
 
 
-def test_flight_summary_times_the_survey_and_checks_the_vehicle_followed_the_commands(tmp_path):
+def test_flight_summary_times_the_survey_and_checks_the_vehicle_obeyed_the_commands(tmp_path):
     from companion.flight_log import FlightLog
     from ground_tools.score import flight_summary
 
@@ -139,8 +139,10 @@ def test_flight_summary_times_the_survey_and_checks_the_vehicle_followed_the_com
     events = [{"t": 101.5, "kind": "mission_start"}, {"t": 109.5, "kind": "mission_finished"}]
     followed = flight_summary(FlightLog(folder=tmp_path, metadata={}, frames=frames(2.0, 2.0), events=events))
     assert followed["flight_time_s"] == pytest.approx(8.0) and followed["flight_time_from"] == "events"
-    assert followed["survey_frames"] == 8 and followed["speed_tracking_error_mps"] == pytest.approx(0.0)
+    assert followed["survey_frames"] == 8 and followed["speed_excess_mps"] == pytest.approx(0.0)
+    slower = flight_summary(FlightLog(folder=tmp_path, metadata={}, frames=frames(1.0, 2.0), events=events))
+    assert slower["speed_excess_mps"] == pytest.approx(0.0)  # turns and acceleration: allowed
     ignored = flight_summary(FlightLog(folder=tmp_path, metadata={}, frames=frames(3.0, 2.0), events=events))
-    assert ignored["speed_tracking_error_mps"] == pytest.approx(1.0)
+    assert ignored["speed_excess_mps"] == pytest.approx(1.0)
     no_events = flight_summary(FlightLog(folder=tmp_path, metadata={}, frames=frames(2.0, 2.0), events=[]))
     assert no_events["flight_time_s"] == pytest.approx(11.0) and no_events["flight_time_from"] == "frames"

@@ -10,7 +10,7 @@ from pathlib import Path
 from mission.errors import UserError
 
 DESCRIPTION = """\
-Generate the default synthetic field (seed 1, 40 x 60 m), plan a Spanning-Tree-Coverage survey, fly it twice
+Generate the default synthetic field (seed 1, 30 x 40 m), plan a Spanning-Tree-Coverage survey, fly it twice
 in the built-in simulator (lockstep) at 3 m/s - STC-PA at constant speed and OverFOMO adapting its speed with
 the shipped model and its calibrated law - then stitch each flight's frames into an orthomosaic, segment it,
 score it against the field's ground truth, write a report with figures and print a comparison.
@@ -34,7 +34,8 @@ def register(subparsers) -> None:
                               description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", type=Path, default=Path("overfomo-demo"), help="output folder (default ./overfomo-demo)")
     p.add_argument("--seed", type=int, default=1, help="synthetic field seed (default 1)")
-    p.add_argument("--size", type=_size, default=(40.0, 60.0), metavar="WxH", help="field size in metres (default 40x60)")
+    p.add_argument("--size", type=_size, default=(30.0, 40.0), metavar="WxH",
+                   help="field size in metres (default 30x40: both flights in under 10 minutes on 2 cores)")
     p.add_argument("--speed", type=float, default=3.0, metavar="M/S", help="nominal speed (default 3)")
     p.add_argument("--jobs", type=int, default=None,
                    help="flights in parallel (default 2; 1 on a machine with 2 cores or fewer, where two "
