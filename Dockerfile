@@ -21,7 +21,7 @@ RUN apt-get update \
 
 WORKDIR /opt/overfomo
 # Dependencies first, so that a code change does not reinstall them.
-COPY pyproject.toml README.md ./
+COPY pyproject.toml README.md LICENSE ./
 COPY overfomo ./overfomo
 COPY mission ./mission
 COPY companion ./companion

@@ -148,7 +148,7 @@ def render_frame(mosaic: np.ndarray, transform, crs: CRS, pose: CameraPose, came
 
     matrix = frame_matrix(transform, crs, pose, camera, to_raster)
     frame = cv2.warpAffine(mosaic, matrix, (camera.width_px, camera.height_px),
-                           flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
+                           flags=cv2.INTER_CUBIC | cv2.WARP_INVERSE_MAP,  # bilinear softens too much (SSIM 0.988)
                            borderMode=cv2.BORDER_CONSTANT, borderValue=(0, 0, 0))
     if blur:
         frame = motion_blur(frame, frame_blur_px(camera, pose.speed_mps, pose.alt, exposure_s))

@@ -68,13 +68,12 @@ def lawnmower_poses(field: FieldInfo, camera: CameraModel, *, speed: float) -> l
 
 def write_flight(folder: Path, field: FieldInfo, *, speed: float = 2.0, blur: bool = True,
                  camera: CameraModel | None = None, metadata: dict | None = None,
-                 poses: list[tuple[float, float, float]] | None = None, cubic: bool = False) -> Path:
-    """Simulate a flight over `field` into a flight log folder, as the bridge and the companion would.
-    `cubic`: resample frames bicubically instead of the emulator's bilinear (a sharper camera)."""
+                 poses: list[tuple[float, float, float]] | None = None) -> Path:
+    """Simulate a flight over `field` into a flight log folder, as the bridge and the companion would."""
     from sitl_bridge.camera import CameraEmulator, CameraPose
 
     camera = camera or CameraModel()
-    emulator = (CubicCameraEmulator if cubic else CameraEmulator).from_file(field.folder / "orthomosaic.tif", camera)
+    emulator = CameraEmulator.from_file(field.folder / "orthomosaic.tif", camera)
     to_wgs = transformer(field.crs, WGS84)
     meta = {"camera": camera.as_dict(), "law": {"kind": "constant", "nominal": speed}}
     meta.update(metadata or {})
@@ -101,28 +100,3 @@ class GreennessSegmenter:
         p_crop = 1.0 / (1.0 + np.exp(-(exg - 40.0) / 8.0))
         probs = np.stack([1.0 - p_crop, p_crop, np.zeros_like(p_crop)], axis=-1)
         return probs.astype(np.float32)
-
-
-def _cubic_emulator_class():
-    import cv2
-
-    from mission.motion_blur import blur_length_px, motion_blur
-    from sitl_bridge.camera import CameraEmulator, frame_matrix
-
-    class _Cubic(CameraEmulator):
-        def render(self, pose, *, blur: bool = True) -> np.ndarray:
-            m = self.mosaic
-            matrix = frame_matrix(m.transform, m.crs, pose, self.camera, self._to_raster)
-            frame = cv2.warpAffine(m.image, matrix, (self.camera.width_px, self.camera.height_px),
-                                   flags=cv2.INTER_CUBIC | cv2.WARP_INVERSE_MAP, borderMode=cv2.BORDER_CONSTANT)
-            return motion_blur(frame, blur_length_px(pose.speed_mps)) if blur else frame
-
-    return _Cubic
-
-
-class CubicCameraEmulator:
-    """The bridge's camera emulator (its geometry, its mosaic pre-reduction) with bicubic resampling."""
-
-    @staticmethod
-    def from_file(path, camera):
-        return _cubic_emulator_class().from_file(path, camera)

@@ -37,11 +37,6 @@ def sharp_log(field, tmp_path_factory):
     return write_flight(tmp_path_factory.mktemp("flight") / "log", field, speed=2.0, blur=False)
 
 
-@pytest.fixture(scope="module")
-def cubic_log(field, tmp_path_factory):
-    return write_flight(tmp_path_factory.mktemp("flight") / "log", field, speed=2.0, blur=False, cubic=True)
-
-
 def run_cli(*args):
     return subprocess.run([sys.executable, "-m", "overfomo", *args], capture_output=True, text=True, timeout=60)
 
@@ -75,25 +70,18 @@ def _score_log(log, field, tmp_path):
     return score_mosaic(read_mosaic(path), load_field_rasters(field.folder), None)
 
 
-def test_a_flight_without_blur_rebuilds_the_orthomosaic(field, cubic_log, tmp_path):
-    # Frames resampled bicubically from the orthomosaic (the emulator's geometry): the mosaic rebuilt from
-    # them must match the orthomosaic resampled straight onto the mosaic grid.
-    scored = _score_log(cubic_log, field, tmp_path)
+def test_a_flight_through_the_bridge_camera_without_blur_rebuilds_the_orthomosaic(field, sharp_log, tmp_path):
+    # Frames from the bridge's own camera emulator: the mosaic rebuilt from them must match the orthomosaic
+    # resampled straight onto the mosaic grid.
+    scored = _score_log(sharp_log, field, tmp_path)
     assert scored.summary["coverage"] > 0.99
     assert scored.summary["ssim_mean"] >= 0.99
     assert scored.summary["iou"] is None  # no model given: a partial result, said so
     assert any("IoU not computed" in p for p in scored.problems)
 
 
-def test_a_flight_through_the_bridge_camera_without_blur_rebuilds_the_orthomosaic(field, sharp_log, tmp_path):
-    # The bridge's emulator resamples bilinearly, which softens each frame a little more: SSIM ~0.988.
-    scored = _score_log(sharp_log, field, tmp_path)
-    assert scored.summary["coverage"] > 0.99
-    assert scored.summary["ssim_mean"] >= 0.98
-
-
 def test_motion_blur_lowers_the_ssim(field, tmp_path):
-    blurred = write_flight(tmp_path / "log", field, speed=5.0, blur=True, cubic=True)
+    blurred = write_flight(tmp_path / "log", field, speed=5.0, blur=True)
     assert _score_log(blurred, field, tmp_path).summary["ssim_mean"] < 0.95
 
 

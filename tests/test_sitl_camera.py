@@ -58,6 +58,16 @@ def test_heading_east_rotates_the_frame_so_that_up_is_the_heading(exact_field):
     assert diff.max() <= 1 and diff.mean() < 0.05
 
 
+def _keys_weights(t: float, a: float = -0.75) -> np.ndarray:
+    """Weights of the 4 taps at offsets -1, 0, 1, 2 for a sample t in [0, 1) past tap 0."""
+    def kernel(d):
+        d = abs(d)
+        if d <= 1:
+            return (a + 2) * d**3 - (a + 3) * d**2 + 1
+        return a * d**3 - 5 * a * d**2 + 8 * a * d - 4 * a if d < 2 else 0.0
+    return np.array([kernel(t + 1), kernel(t), kernel(1 - t), kernel(2 - t)])
+
+
 def test_any_pose_matches_an_independent_per_pixel_projection(exact_field):
     mosaic, image = exact_field
     pose = CameraPose(lat=ORIGIN[0] + 1.5e-5, lon=ORIGIN[1] - 2.0e-5, alt=8.0, yaw_deg=33.0)
@@ -73,10 +83,11 @@ def test_any_pose_matches_an_independent_per_pixel_projection(exact_field):
         col, row = inverse @ to_utm.transform(lon, lat)
         c0, r0 = int(math.floor(col - 0.5)), int(math.floor(row - 0.5))
         fc, fr = col - 0.5 - c0, row - 0.5 - r0
-        patch = image[r0:r0 + 2, c0:c0 + 2].astype(float)
-        expected = (patch[0, 0] * (1 - fc) * (1 - fr) + patch[0, 1] * fc * (1 - fr)
-                    + patch[1, 0] * (1 - fc) * fr + patch[1, 1] * fc * fr)
-        errors.append(np.abs(frame[y, x] - expected).max())
+        # The emulator resamples bicubically (OpenCV's Keys kernel, a = -0.75): the same kernel here.
+        patch = image[r0 - 1:r0 + 3, c0 - 1:c0 + 3].astype(float)
+        weights = np.outer(_keys_weights(fr), _keys_weights(fc))
+        expected = np.einsum("ij,ijc->c", weights, patch)
+        errors.append(np.abs(frame[y, x] - np.clip(expected, 0, 255)).max())
     assert max(errors) <= 2.0, errors
 
 
