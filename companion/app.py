@@ -51,8 +51,8 @@ DEFAULT_MODEL_FILE = Path(__file__).parent / "models" / "default.onnx"
 
 
 def law_file_for_model(model: Path | None) -> Path:
-    """Where the law calibrated to a model lives: NAME-law.toml beside NAME.onnx
-    (companion/models/default-law.toml for the shipped model)."""
+    """Where the law calibrated to a model lives: NAME-law.toml beside NAME.onnx (the shipped model has
+    none, so the paper's key points fly with it: see README, "What falls short")."""
     model = Path(model) if model is not None else DEFAULT_MODEL_FILE
     return model.with_name(f"{model.stem}-law.toml")
 NAV_WAYPOINT, NAV_RETURN_TO_LAUNCH, NAV_LAND, NAV_TAKEOFF = 16, 20, 21, 22

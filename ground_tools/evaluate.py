@@ -59,8 +59,8 @@ METHODS = {
                                   description="OverFOMO with cl key points calibrated to the model "
                                               "(overfomo calibrate-law) at each nominal speed"),
     "overfomo": Method(name="overfomo", law="overfomo", law_config=None,
-                       description="OverFOMO with the product's default law (calibrated for the shipped "
-                                   "model when companion/models/default-law.toml exists, else the paper's)"),
+                       description="OverFOMO with the product's default law (key points calibrated for the "
+                                   "model when NAME-law.toml lies beside NAME.onnx, else the paper's)"),
 }
 
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Rebuild companion/models/default.{onnx,json,pt} and default-law.toml exactly as shipped (docs/model.md).
+# Rebuild companion/models/default.{onnx,json,pt} and companion/laws/default-model-all-frames.toml exactly as shipped (docs/model.md).
 # The shipped run was resumed four times (its schedule and loss were changed between segments); each line
 # below is one segment, ending at the epoch where that segment ended. About 50 minutes on 2 free CPU cores.
 set -euo pipefail
@@ -28,5 +28,5 @@ done
 .venv/bin/overfomo train --fit-temperature companion/models/default.onnx --data "$HELD_OUT/temperature"
 .venv/bin/overfomo calibrate-law --model companion/models/default.onnx --nominal 3 --q 1 \
     --fields "$HELD_OUT"/law/synthetic-1960 "$HELD_OUT"/law/synthetic-1961 "$HELD_OUT"/law/synthetic-1962 \
-    --out companion/models/default-law.toml
+    --out companion/laws/default-model-all-frames.toml
 .venv/bin/python scripts/report_model.py
