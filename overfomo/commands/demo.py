@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 from mission.errors import UserError
+from overfomo.commands._args import parse_size
 
 DESCRIPTION = """\
 Generate the default synthetic field (seed 1, 30 x 40 m), plan a Spanning-Tree-Coverage survey, fly it twice
@@ -20,22 +21,12 @@ Everything goes under --out (default ./overfomo-demo); a second run reuses what 
 """
 
 
-def _size(text: str) -> tuple[float, float]:
-    try:
-        w, h = (float(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT in metres, got {text!r}") from None
-    if not (w > 0 and h > 0):
-        raise argparse.ArgumentTypeError(f"field size must be positive, got {text!r}")
-    return w, h
-
-
 def register(subparsers) -> None:
     p = subparsers.add_parser("demo", help="plan, fly (STC-PA and OverFOMO), stitch and score a synthetic field",
                               description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", type=Path, default=Path("overfomo-demo"), help="output folder (default ./overfomo-demo)")
     p.add_argument("--seed", type=int, default=1, help="synthetic field seed (default 1)")
-    p.add_argument("--size", type=_size, default=(30.0, 40.0), metavar="WxH",
+    p.add_argument("--size", default="30x40", metavar="WxH",
                    help="field size in metres (default 30x40: both flights in under 10 minutes on 2 cores)")
     p.add_argument("--speed", type=float, default=3.0, metavar="M/S", help="nominal speed (default 3)")
     p.add_argument("--jobs", type=int, default=None,
@@ -80,7 +71,7 @@ def run(args: argparse.Namespace) -> int:
 
         shutil.rmtree(args.out / "flights")
     start = time.monotonic()
-    config = demo_config(args.out, seed=args.seed, size_m=args.size, speed=args.speed, jobs=args.jobs or default_jobs(),
+    config = demo_config(args.out, seed=args.seed, size_m=parse_size(args.size, "--size", unit="metres", example="30x40"), speed=args.speed, jobs=args.jobs or default_jobs(),
                          model=args.model)
     from ground_tools.pipeline import StageError
 

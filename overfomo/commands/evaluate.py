@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from mission.errors import UserError
+from overfomo.commands._args import parse_size
 
 DESCRIPTION = """\
 Run the paper's evaluation (section 4): for every field, nominal speed and method, plan the coverage path,
@@ -22,16 +23,6 @@ seeds 1..99: training uses seeds >= 1000). Methods: stc-pa (constant speed), ove
 key points), overfomo-calibrated (key points from `overfomo calibrate-law` for the model, per nominal speed,
 on --calibration-fields, or the --law-calibrated file), overfomo (the companion's default law).
 """
-
-
-def _size(text: str) -> tuple[float, float]:
-    try:
-        w, h = (float(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT in metres, got {text!r}") from None
-    if not (w > 0 and h > 0):
-        raise argparse.ArgumentTypeError(f"field size must be positive, got {text!r}")
-    return w, h
 
 
 def register(subparsers) -> None:
@@ -58,7 +49,7 @@ def register(subparsers) -> None:
                    help="fly overfomo-calibrated with this law file at every speed instead of calibrating")
     p.add_argument("--calibration-fields", nargs="+", default=["synth:97:20x20", "synth:98:20x20"],
                    metavar="FIELD", help="held-out fields for calibrate-law (default synth:97:20x20 synth:98:20x20)")
-    p.add_argument("--synth-size", type=_size, default=(30.0, 40.0), metavar="WxH",
+    p.add_argument("--synth-size", default="30x40", metavar="WxH",
                    help="size of synth:SEED fields in metres (default 30x40)")
     p.add_argument("--flight-timeout", type=float, default=1800.0, metavar="S",
                    help="give up on one flight after this many wall-clock seconds (default 1800)")
@@ -73,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
     config = EvalConfig(out=args.out, fields=args.fields, speeds=args.speeds, q=args.q, methods=args.methods,
                         ideal=args.ideal, ideal_speed=args.ideal_speed, jobs=args.jobs or default_jobs(), model=args.model,
                         law_calibrated=args.law_calibrated, calibration_fields=args.calibration_fields,
-                        synth_size_m=args.synth_size, flight_timeout_s=args.flight_timeout,
+                        synth_size_m=parse_size(args.synth_size, "--synth-size", unit="metres", example="30x40"), flight_timeout_s=args.flight_timeout,
                         flight_figures=args.flight_figures, progress=True)
     if args.model is not None and not args.model.is_file():
         raise UserError(f"model {args.model} does not exist")
