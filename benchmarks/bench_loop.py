@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import json
 import socket
 import subprocess
 import sys
@@ -34,31 +33,8 @@ sys.path.insert(0, str(REPO))
 from companion.app import FlyConfig, fly  # noqa: E402
 from companion.flight_log import read_flight_log  # noqa: E402
 from companion.perception import DEFAULT_MODEL  # noqa: E402
+from ground_tools.training.export import write_excess_green_model  # noqa: E402
 from mission.synth import write_synthetic_field  # noqa: E402
-
-
-def stand_in_model(path: Path) -> Path:
-    """Background / crop / weed from excess green, as ONNX (needs the `onnx` package)."""
-    import onnx
-    from onnx import TensorProto, helper, numpy_helper
-
-    k, threshold = 20.0, 0.1
-    exg = np.array([-1.0, 2.0, -1.0], dtype=np.float32)
-    weights = np.stack([-k * exg, k * exg, k * exg]).reshape(3, 3, 1, 1).astype(np.float32)
-    bias = np.array([k * threshold, -k * threshold, -k * threshold - 2.0], dtype=np.float32)
-    graph = helper.make_graph(
-        [helper.make_node("Conv", ["input", "W", "B"], ["logits"], kernel_shape=[1, 1])], "exg",
-        [helper.make_tensor_value_info("input", TensorProto.FLOAT, [1, 3, None, None])],
-        [helper.make_tensor_value_info("logits", TensorProto.FLOAT, [1, 3, None, None])],
-        initializer=[numpy_helper.from_array(weights, "W"), numpy_helper.from_array(bias, "B")])
-    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 13)])
-    model.ir_version = 8
-    onnx.save(model, str(path))
-    path.with_suffix(".json").write_text(json.dumps({
-        "architecture": "exg-1x1", "classes": ["background", "crop", "weed"],
-        "input": {"scale": 1 / 255, "mean": [0, 0, 0], "std": [1, 1, 1], "size_multiple": 1},
-        "temperature": 1.0, "onboard": {"metrics_scale": 0.25}}))
-    return path
 
 
 def free_port(kind=socket.SOCK_DGRAM) -> int:
@@ -85,7 +61,7 @@ def main() -> int:
 
     with tempfile.TemporaryDirectory(prefix="bench-loop-") as tmp:
         tmp = Path(tmp)
-        model = args.model or (DEFAULT_MODEL if DEFAULT_MODEL.is_file() else stand_in_model(tmp / "exg.onnx"))
+        model = args.model or (DEFAULT_MODEL if DEFAULT_MODEL.is_file() else write_excess_green_model(tmp / "exg.onnx"))
         field = write_synthetic_field(tmp / "field", seed=args.seed, size_m=(width, height))
         mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
         bridge = subprocess.Popen(

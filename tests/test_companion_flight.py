@@ -33,6 +33,7 @@ import pytest
 from companion.app import EXIT_OK, FlyConfig, fly
 from companion.flight_log import read_flight_log
 from companion.speed_law import OverFomoLaw
+from ground_tools.training.export import write_excess_green_model
 from mission.frame_stream import ACK_MAGIC, FRAME_MAGIC, encode_ack
 from mission.geodesy import LocalFrame
 
@@ -46,32 +47,6 @@ NOMINAL = 3.0
 # --- fixtures: model, field, ports, bridge -------------------------------------------------------------------
 
 
-def write_exg_model(path: Path) -> Path:
-    """An excess-green segmenter as ONNX: background where 2g - r - b is low, crop where it is high,
-    weed a little below crop. Metadata as `overfomo train` writes it; metrics at quarter resolution."""
-    import onnx
-    from onnx import TensorProto, helper, numpy_helper
-
-    k, threshold = 20.0, 0.1
-    exg = np.array([-1.0, 2.0, -1.0], dtype=np.float32)
-    weights = np.stack([-k * exg, k * exg, k * exg]).reshape(3, 3, 1, 1).astype(np.float32)
-    bias = np.array([k * threshold, -k * threshold, -k * threshold - 2.0], dtype=np.float32)
-    node = helper.make_node("Conv", ["input", "W", "B"], ["logits"], kernel_shape=[1, 1])
-    graph = helper.make_graph(
-        [node], "exg",
-        [helper.make_tensor_value_info("input", TensorProto.FLOAT, [1, 3, None, None])],
-        [helper.make_tensor_value_info("logits", TensorProto.FLOAT, [1, 3, None, None])],
-        initializer=[numpy_helper.from_array(weights, "W"), numpy_helper.from_array(bias, "B")])
-    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 13)])
-    model.ir_version = 8
-    onnx.save(model, str(path))
-    path.with_suffix(".json").write_text(json.dumps({
-        "architecture": "exg-1x1", "classes": ["background", "crop", "weed"],
-        "input": {"scale": 1 / 255, "mean": [0, 0, 0], "std": [1, 1, 1], "size_multiple": 1},
-        "temperature": 1.0, "onboard": {"metrics_scale": 0.25}}))
-    return path
-
-
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory) -> Path:
     return tmp_path_factory.mktemp("companion-flight")
@@ -79,7 +54,7 @@ def workdir(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="module")
 def model(workdir) -> Path:
-    return write_exg_model(workdir / "exg.onnx")
+    return write_excess_green_model(workdir / "exg.onnx")
 
 
 @pytest.fixture(scope="module")

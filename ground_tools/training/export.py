@@ -12,6 +12,8 @@ import os
 import warnings
 from pathlib import Path
 
+import numpy as np
+
 from ground_tools.training.model import CLASS_NAMES, input_multiple
 
 logger = logging.getLogger(__name__)
@@ -91,3 +93,30 @@ def export_model_files(model, out_onnx: Path, metadata: dict, *, with_state_dict
     write_json_atomic(meta_path, metadata)
     paths["json"] = meta_path
     return paths
+
+
+def write_excess_green_model(path: Path) -> Path:
+    """A stand-in segmenter as ONNX (one 1 x 1 convolution): background where excess green 2g - r - b is low,
+    crop where it is high, weed a little below crop; metadata as `overfomo train` writes it, metrics at quarter
+    resolution. For flying and timing the companion without a trained model (tests, benchmarks)."""
+    import onnx
+    from onnx import TensorProto, helper, numpy_helper
+
+    k, threshold = 20.0, 0.1
+    exg = np.array([-1.0, 2.0, -1.0], dtype=np.float32)
+    weights = np.stack([-k * exg, k * exg, k * exg]).reshape(3, 3, 1, 1).astype(np.float32)
+    bias = np.array([k * threshold, -k * threshold, -k * threshold - 2.0], dtype=np.float32)
+    node = helper.make_node("Conv", ["input", "W", "B"], ["logits"], kernel_shape=[1, 1])
+    graph = helper.make_graph(
+        [node], "exg",
+        [helper.make_tensor_value_info("input", TensorProto.FLOAT, [1, 3, None, None])],
+        [helper.make_tensor_value_info("logits", TensorProto.FLOAT, [1, 3, None, None])],
+        initializer=[numpy_helper.from_array(weights, "W"), numpy_helper.from_array(bias, "B")])
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 13)])
+    model.ir_version = 8
+    onnx.save(model, str(path))
+    path.with_suffix(".json").write_text(json.dumps({
+        "architecture": "exg-1x1", "classes": ["background", "crop", "weed"],
+        "input": {"scale": 1 / 255, "mean": [0, 0, 0], "std": [1, 1, 1], "size_multiple": 1},
+        "temperature": 1.0, "onboard": {"metrics_scale": 0.25}}))
+    return path
