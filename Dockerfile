@@ -27,8 +27,9 @@ COPY mission ./mission
 COPY companion ./companion
 COPY sitl_bridge ./sitl_bridge
 COPY ground_tools ./ground_tools
-RUN pip install . \
-    && python -c "import mavsdk, onnxruntime, cv2; print('mavsdk', mavsdk.__version__, 'onnxruntime', onnxruntime.__version__)" \
+# openvino runs the shipped int8 model (`overfomo fly --backend openvino-int8`); nncf, which makes it, stays out.
+RUN pip install . "openvino>=2024.0" \
+    && python -c "import mavsdk, onnxruntime, openvino, cv2; print('mavsdk', mavsdk.__version__, 'onnxruntime', onnxruntime.__version__)" \
     && ! python -c "import torch" 2>/dev/null
 
 # Not root: the flight log belongs to the user; video and dialout give the camera and the autopilot's serial port.

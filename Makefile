@@ -1,6 +1,6 @@
 # Two commands do everything on a fresh machine:
 #   make demo   set up .venv (no torch) and run the demo on the shipped default field
-#   make test   set up .venv with the training stack, lint (ruff) and run the whole test suite
+#   make test   set up .venv with the training stack and OpenVINO, lint (ruff) and run the whole test suite
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -18,7 +18,7 @@ $(VENV)/.base: pyproject.toml
 
 $(VENV)/.train: $(VENV)/.base
 	$(PIP) install --quiet $(TORCH_PINS)
-	$(PIP) install --quiet -e '.[train,dev]'
+	$(PIP) install --quiet -e '.[train,dev,openvino]'
 	touch $@
 
 venv: $(VENV)/.base

@@ -2,8 +2,9 @@
 
 Prints a table: median of >= 20 runs per route, and, on held-out synthetic frames (seeds never trained
 on), the IoU per class and the largest cr / cl differences against onnxruntime fp32 at full resolution.
-Routes: torch eager fp32, onnxruntime fp32, OpenVINO fp32 / bf16 (when installed), and the onboard
-metrics route at reduced input resolution (Segmenter.metrics with onboard.metrics_scale).
+Routes: torch eager fp32, onnxruntime fp32, OpenVINO bf16 and int8 (when installed and the model has its
+NAME.int8.xml), and the onboard metrics route at reduced input resolution (Segmenter.metrics with
+onboard.metrics_scale).
 
     .venv/bin/python benchmarks/bench_inference.py [--model companion/models/default.onnx] [--runs 20]
 """
@@ -76,11 +77,19 @@ def main() -> int:
     except Exception as exc:  # noqa: BLE001 - optional backend; say why it is missing
         print(f"(openvino not measured: {exc})")
         ov = None
+    try:
+        int8 = Segmenter.load(args.model, backend="openvino-int8", threads=args.threads)
+        routes.append(("openvino int8", int8, 1.0))
+    except Exception as exc:  # noqa: BLE001 - no int8 model yet: `overfomo train --quantize`
+        print(f"(openvino int8 not measured: {exc})")
+        int8 = None
     reference = routes[1][1]
     for scale in (float(s) for s in args.scales.split(",") if s):
         routes.append((f"onnxruntime fp32 @ {scale:g}x (metrics)", reference, scale))
         if ov is not None:
             routes.append((f"openvino bf16 @ {scale:g}x (metrics)", ov, scale))
+        if int8 is not None:
+            routes.append((f"openvino int8 @ {scale:g}x (metrics)", int8, scale))
 
     ref_metrics = [frame_metrics(reference.probabilities(image)) for image, _ in frames]
     print(f"model {args.model}, {len(frames)} held-out 480 x 640 frames (synthetic seeds {HELD_OUT_SEEDS}), "

@@ -77,6 +77,7 @@ class FlyConfig:
     nominal: float | None = None  # None: the law file's, else 3 m/s
     q: float | None = None  # None: the law file's, else 1 m/s
     model: Path | None = None
+    backend: str = "onnxruntime"  # companion.perception.BACKENDS; openvino-int8 is the fast one on Intel CPUs
     log_dir: Path | None = None
     auto_start: bool = False
     max_flight_time_s: float | None = None
@@ -190,15 +191,15 @@ def build_law(config: FlyConfig):
                        calibration=file_config.calibration), source
 
 
-def load_segmenter(model: Path | None):
-    """The onboard model: the given NAME.onnx, or the shipped default."""
-    from companion.perception import Segmenter as OnnxSegmenter
+def load_segmenter(model: Path | None, backend: str = "onnxruntime"):
+    """The onboard model: the given NAME.onnx, or the shipped default, run by `backend`."""
+    from companion.perception import Segmenter
 
     if model is not None:
         if not Path(model).is_file():
             raise UserError(f"model {model} does not exist")
-        return OnnxSegmenter.load(model)
-    return OnnxSegmenter.default()
+        return Segmenter.load(model, backend)
+    return Segmenter.default(backend)
 
 
 def mission_positions(items: list) -> list[tuple[int, float, float]]:
@@ -299,7 +300,8 @@ class Flight:
         mission = load_mission(config)
         law, law_source = build_law(config)
         if self.segmenter is None:
-            self.segmenter = await asyncio.get_running_loop().run_in_executor(None, load_segmenter, config.model)
+            self.segmenter = await asyncio.get_running_loop().run_in_executor(None, load_segmenter, config.model,
+                                                                                 config.backend)
         self.law, self.law_source = law, law_source
         limits = SafetyLimits(nominal=law.nominal, q=law.q, vehicle_max_mps=config.max_speed_mps,
                               max_flight_time_s=config.max_flight_time_s,

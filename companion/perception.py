@@ -26,7 +26,8 @@ logger.addHandler(logging.NullHandler())
 
 MODELS_DIR = Path(__file__).resolve().parent / "models"
 DEFAULT_MODEL = MODELS_DIR / "default.onnx"
-BACKENDS = ("onnxruntime", "openvino", "torch")
+# openvino-int8 runs NAME.int8.xml, the int8 model `overfomo train --quantize` makes beside NAME.onnx
+BACKENDS = ("onnxruntime", "openvino", "openvino-int8", "torch")
 NUM_CLASSES = 3
 
 
@@ -121,6 +122,21 @@ class ModelInfo:
         return info
 
 
+def int8_model_path(model_path: Path, info: ModelInfo) -> Path:
+    """NAME.int8.xml (with its .bin) beside NAME.onnx, as NAME.json's `int8.file` names it."""
+    entry = info.raw.get("int8")
+    if not isinstance(entry, dict) or not entry.get("file"):
+        raise UserError(
+            f"model {model_path} has no int8 version; make one with "
+            f"`overfomo train --quantize {model_path} --data HELD-OUT-FIELDS`"
+        )
+    path = Path(model_path).parent / str(entry["file"])
+    if not path.is_file() or not path.with_suffix(".bin").is_file():
+        raise UserError(f"the int8 model {path} (and its .bin) named in {Path(model_path).with_suffix('.json')} "
+                        "is missing; run `overfomo train --quantize` again")
+    return path
+
+
 def read_model_info(model_path: Path) -> ModelInfo:
     meta_path = Path(model_path).with_suffix(".json")
     if not meta_path.is_file():
@@ -160,26 +176,53 @@ class _OnnxRuntimeRunner:
 
 
 class _OpenVinoRunner:
+    """OpenVINO on the CPU: bf16 (AMX) for NAME.onnx, int8 for NAME.int8.xml. Each input shape gets its own
+    statically shaped compiled model: the camera's frame size never changes in flight, and a static graph
+    runs faster than the dynamic one."""
+
+    MAX_SHAPES = 4
+
     def __init__(self, path: Path, *, threads: int | None, precision: str = "bf16") -> None:
         try:
             import openvino as ov
         except ImportError:
-            raise UserError("the openvino backend needs the openvino package: pip install openvino") from None
-        core = ov.Core()
-        config = {"INFERENCE_PRECISION_HINT": precision, "PERFORMANCE_HINT": "LATENCY"}
+            raise UserError("the openvino backends need the openvino package: pip install -e '.[openvino]'") from None
+        self._core = ov.Core()
+        self._path = path
+        self._config = {"INFERENCE_PRECISION_HINT": precision, "PERFORMANCE_HINT": "LATENCY"}
         if threads:
-            config["INFERENCE_NUM_THREADS"] = threads
+            self._config["INFERENCE_NUM_THREADS"] = threads
+        self._model = self._read()
+        self._requests: dict[tuple[int, ...], object] = {}
+
+    def _read(self):
         try:
-            self._model = core.compile_model(str(path), "CPU", config)
+            return self._core.read_model(str(self._path))
         except Exception as exc:  # noqa: BLE001 - OpenVINO raises RuntimeError for any bad file
             raise UserError(
-                f"model {path} cannot be loaded by OpenVINO ({str(exc).splitlines()[0][:160]}); re-export it"
+                f"model {self._path} cannot be loaded by OpenVINO ({str(exc).splitlines()[0][:160]}); re-export it"
             ) from None
-        self._request = self._model.create_infer_request()
+
+    def _request_for(self, shape: tuple[int, ...]):
+        request = self._requests.get(shape)
+        if request is None:
+            if len(self._requests) >= self.MAX_SHAPES:
+                self._requests.pop(next(iter(self._requests)))
+            model = self._model.clone()
+            model.reshape(list(shape))
+            try:
+                compiled = self._core.compile_model(model, "CPU", self._config)
+            except Exception as exc:  # noqa: BLE001
+                raise UserError(
+                    f"model {self._path} cannot run a {shape} input in OpenVINO ({str(exc).splitlines()[0][:160]})"
+                ) from None
+            request = self._requests[shape] = compiled.create_infer_request()
+        return request
 
     def __call__(self, batch: np.ndarray) -> np.ndarray:
-        self._request.infer({0: batch})
-        return np.asarray(self._request.get_output_tensor(0).data)
+        request = self._request_for(tuple(batch.shape))
+        request.infer({0: batch})
+        return np.array(request.get_output_tensor(0).data)  # a copy: the next infer reuses the buffer
 
 
 class _TorchRunner:
@@ -241,6 +284,8 @@ class Segmenter:
             runner = _OnnxRuntimeRunner(path, threads=threads)
         elif backend == "openvino":
             runner = _OpenVinoRunner(path, threads=threads)
+        elif backend == "openvino-int8":
+            runner = _OpenVinoRunner(int8_model_path(path, info), threads=threads)
         else:
             runner = _TorchRunner(path, info, threads=threads)
         logger.debug("loaded %s (%s, T = %.3f) with %s", path, info.architecture, info.temperature, backend)
@@ -255,7 +300,9 @@ class Segmenter:
     def temperature(self) -> float:
         return self.info.temperature
 
-    def _input(self, rgb: np.ndarray) -> tuple[np.ndarray, tuple[int, int]]:
+    def preprocess(self, rgb: np.ndarray) -> tuple[np.ndarray, tuple[int, int]]:
+        """The model's 1 x 3 x H' x W' float32 input for a frame (normalised, padded to the stride), and the
+        frame's (height, width): what the network sees, e.g. to calibrate a quantized model."""
         check_frame(rgb)
         padded, size = pad_to_multiple(rgb, self.info.size_multiple)
         x = (padded.astype(np.float32) - self._mean) * self._inv_std
@@ -263,7 +310,7 @@ class Segmenter:
 
     def logits(self, rgb: np.ndarray) -> np.ndarray:
         """Raw logits (before the temperature), C x H x W float32: what temperature fitting needs."""
-        batch, (height, width) = self._input(rgb)
+        batch, (height, width) = self.preprocess(rgb)
         out = np.asarray(self._run(batch), dtype=np.float32)
         if out.ndim != 4 or out.shape[1] != NUM_CLASSES:
             raise UserError(f"model {self.path} returned shape {out.shape}, not 1 x 3 x H x W logits")

@@ -324,6 +324,19 @@ class SpeedSweep:
             return 1.0
         return float(np.mean(np.all(np.diff(self.cl, axis=0) < 0, axis=0)))
 
+    def frames_with_cr(self, min_cr: float) -> SpeedSweep:
+        """The frames whose sharpest view (the first speed's) has at least `min_cr` vegetation: the frames
+        where the law's confidence term decides, without the near-bare ones whose few plant pixels drag the
+        mean cl down."""
+        keep = self.cr[0] >= min_cr
+        if not keep.any():
+            raise CalibrationError(
+                f"no frame has a coverage ratio of at least {min_cr:g} (the highest is {self.cr[0].max():.3f}); "
+                "lower --min-cr or use more vegetated fields"
+            )
+        return SpeedSweep(speeds=self.speeds, blur_px=self.blur_px, cr=self.cr[:, keep], cl=self.cl[:, keep],
+                          extra=dict(self.extra))
+
     def table(self) -> list[dict[str, float]]:
         return [
             {"speed_mps": s, "blur_px": b, "cl_mean": float(cl.mean()), "cl_std": float(cl.std()),

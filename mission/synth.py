@@ -223,7 +223,8 @@ def _fx(v: float) -> int:
 
 
 def _draw_rosettes(p: _Painter, rng: np.random.Generator, cx, cy, radius_px, hue, sat, val, *, cls: int,
-                   n_leaves, width_ratio, height_m, gsd_m: float, spiral: bool) -> None:
+                   n_leaves, width_ratio, height_m, gsd_m: float, spiral: bool,
+                   min_half_width_px: float = 0.3) -> None:
     """Rosettes: leaves as ellipses radiating from a centre, oldest (longest, darkest) first, each with a
     pale petiole, a light midrib and a darker rim where it is big enough to show them."""
     import cv2
@@ -253,7 +254,7 @@ def _draw_rosettes(p: _Painter, rng: np.random.Generator, cx, cy, radius_px, hue
     base_d = 0.28 * length
     blade_c = 0.64 * length
     semi_a = 0.36 * length
-    semi_b = np.maximum(semi_a * ratio, 0.3)
+    semi_b = np.maximum(semi_a * ratio, min_half_width_px)
     px = cx[plant_of]
     py = cy[plant_of]
     petiole_w = max(1, int(round(0.008 / gsd_m)))
@@ -302,7 +303,9 @@ def _draw_grass(p: _Painter, rng: np.random.Generator, cx, cy, size_px, hue, sat
     colours = p.add_colours(_hsv_to_rgb(hue[clump_of] + rng.normal(0, 4, n), sat[clump_of],
                                         val[clump_of] * rng.uniform(0.8, 1.2, n)), WEED,
                           0.5 * length * gsd_m)
-    width = max(1, int(round(0.005 / gsd_m)))
+    # at least 2 px: a 1-px blade drowns in the lens blur and the sensor noise, so its label would mark
+    # pixels that no annotator (and no model) can see; such blades capped the default model's weed IoU at 0.15
+    width = max(2, int(round(0.005 / gsd_m)))
     pts = np.round(np.stack([x0, y0, x1, y1, x2, y2], axis=1) * _ONE).astype(np.int32).reshape(n, 3, 2)
     canvas = p.canvas
     for blade, colour in zip(pts, colours, strict=True):
@@ -634,7 +637,8 @@ def synthesize(seed: int, width_px: int, height_px: int, gsd_m: float
     narrow_m = rng.uniform(0.03, 0.10, n_n) * ng
     _draw_rosettes(painter, rng, nx, ny, narrow_m * m, rng.normal(96, 10, n_n), rng.uniform(0.4, 0.75, n_n),
                    rng.uniform(0.30, 0.62, n_n), cls=WEED, n_leaves=rng.integers(5, 12, n_n),
-                   width_ratio=rng.uniform(0.12, 0.28, n_n), height_m=0.4 * narrow_m, gsd_m=gsd_m, spiral=False)
+                   width_ratio=rng.uniform(0.12, 0.28, n_n), height_m=0.4 * narrow_m, gsd_m=gsd_m, spiral=False,
+                   min_half_width_px=1.0)  # leaves >= 2 px wide, visible like the grass blades
 
     idx = painter.canvas
     palette_rgb, palette_cls, palette_height = painter.palette()

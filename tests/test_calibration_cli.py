@@ -70,6 +70,19 @@ def test_calibration_on_real_frames_gives_a_law_that_brakes_on_blur(field_dir, t
     assert law.calibration["blur_px"] == [3.0, 4.0, 5.0, 6.0, 7.0]
 
 
+def test_min_cr_calibrates_on_the_vegetated_frames_only(field_dir):
+    frames = sample_frames(field_dir / "orthomosaic.tif", count=6, rng=np.random.default_rng(3))
+    everything, _ = calibrate(GreennessSegmenter(), frames, nominal=4.0, q=1.0)
+    sharp_cr = everything.cr[0]
+    threshold = float(np.median(sharp_cr))
+    vegetated, _ = calibrate(GreennessSegmenter(), frames, nominal=4.0, q=1.0, min_cr=threshold)
+    keep = sharp_cr >= threshold
+    assert 0 < vegetated.cl.shape[1] == keep.sum() < len(frames)
+    assert np.array_equal(vegetated.cl, everything.cl[:, keep]) and np.array_equal(vegetated.cr, everything.cr[:, keep])
+    with pytest.raises(UserError, match="--min-cr"):
+        calibrate(GreennessSegmenter(), frames, nominal=4.0, q=1.0, min_cr=float(sharp_cr.max()) + 0.01)
+
+
 @pytest.mark.parametrize(
     "extra,match",
     [
@@ -83,6 +96,7 @@ def test_calibration_on_real_frames_gives_a_law_that_brakes_on_blur(field_dir, t
         (["--frames-per-field", "0"], "at least 1"),
         (["--out", "{tmp}/no/law.toml"], "does not exist"),
         (["--w1-fraction", "2"], "w1-fraction"),
+        (["--min-cr", "1.5"], "min-cr"),
         (["--cr-points", "0.3", "0.2", "0.4"], "strictly increasing"),
         (["--nominal", "fast"], "invalid float"),
     ],

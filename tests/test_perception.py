@@ -135,7 +135,7 @@ def test_missing_model_is_a_user_error(tmp_path):
 
 
 def test_unknown_backend_is_a_user_error(tiny_model):
-    with pytest.raises(UserError, match="onnxruntime, openvino, torch"):
+    with pytest.raises(UserError, match="onnxruntime, openvino, openvino-int8, torch"):
         Segmenter.load(tiny_model, backend="tensorrt")
 
 

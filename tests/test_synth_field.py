@@ -260,3 +260,14 @@ def test_cli_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path, case):
     assert sorted(p.name for p in tmp_path.rglob("*")) == before
     if case == "non-empty":
         assert (target / "keep.txt").read_text() == "mine"
+
+
+def test_every_weed_is_wide_enough_to_be_seen(field_12x16):
+    """Blades and narrow leaves are drawn at least 2 px wide: a 1-px weed vanishes in the lens blur and the
+    sensor noise, and its label would then mark pixels no model can find (the first generator's weeds lost
+    ~77 % of their pixels to a 3 x 3 opening and capped the default model's weed IoU near 0.15)."""
+    _, labels, _ = field_12x16
+    weed = (labels == WEED).astype(np.uint8)
+    kernel = np.ones((3, 3), np.uint8)
+    survives = cv2.dilate(cv2.erode(weed, kernel), kernel)
+    assert weed.sum() > 0 and survives.sum() / weed.sum() > 0.6

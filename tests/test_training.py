@@ -229,3 +229,26 @@ def test_temperature_fit_is_stored_and_applied(toy_fields, tmp_path):
     assert reloaded.temperature == pytest.approx(fit.temperature) and fit.temperature != 1.0
     metadata = json.loads(path.with_suffix(".json").read_text())
     assert metadata["temperature_fit"]["blur_px"] == [1.0, 5.0]
+
+
+def test_init_from_starts_a_new_run_from_given_weights(toy_fields, tmp_path):
+    base = dict(data=(toy_fields,), architecture="unet-tiny", steps_per_epoch=1, batch_size=2, epochs=1,
+                augment=AugmentConfig(crop_px=32), precision="fp32", val_tiles=4, learning_rate=0.0)
+    weights = build_model("unet-tiny").state_dict()
+    weights = {k: v + 0.01 if v.is_floating_point() else v for k, v in weights.items()}
+    torch.save(weights, tmp_path / "start.pt")
+    train(TrainConfig(out=tmp_path / "run", init_from=tmp_path / "start.pt", **base), progress=False)
+    trained = torch.load(tmp_path / "run" / "best.pt", weights_only=False)["model"]
+    for name, value in weights.items():  # learning rate 0: the weights only pass through
+        if value.is_floating_point() and "running" not in name:
+            assert torch.equal(trained[name], value), name
+    # a run's own checkpoint works too; weights of another architecture or a non-checkpoint do not
+    train(TrainConfig(out=tmp_path / "again", init_from=tmp_path / "run" / "best.pt", **base), progress=False)
+    torch.save(build_model("unet-efficientnet-b1").state_dict(), tmp_path / "b1.pt")
+    (tmp_path / "junk.pt").write_bytes(b"not a checkpoint")
+    for bad, match in (("b1.pt", "do not fit"), ("junk.pt", "not a torch checkpoint"), ("none.pt", "no such")):
+        with pytest.raises(UserError, match=match):
+            train(TrainConfig(out=tmp_path / f"run-{bad}", init_from=tmp_path / bad, **base), progress=False)
+        assert not (tmp_path / f"run-{bad}").exists()
+    with pytest.raises(UserError, match="only one"):
+        TrainConfig(out=tmp_path / "x", init_from=tmp_path / "start.pt", resume=True, **base)

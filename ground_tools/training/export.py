@@ -49,6 +49,14 @@ def write_json_atomic(path: Path, data: dict) -> None:
     os.replace(tmp, path)
 
 
+def update_metadata(model_path: Path, entries: dict) -> None:
+    """Set top-level entries of the model's NAME.json (atomically), keeping the rest."""
+    meta_path = Path(model_path).with_suffix(".json")
+    metadata = json.loads(meta_path.read_text())
+    metadata.update(entries)
+    write_json_atomic(meta_path, metadata)
+
+
 def export_onnx(model, path: Path, *, sample_hw: tuple[int, int] = (256, 256)) -> Path:
     """Write the model as ONNX with dynamic batch, height and width; the output is logits."""
     import torch

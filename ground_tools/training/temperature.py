@@ -93,16 +93,13 @@ def fit_model_temperature(segmenter, frames: Sequence[tuple[np.ndarray, np.ndarr
 
 def store_temperature(model_path: Path, fit: TemperatureFit, *, source: str) -> None:
     """Write the fitted temperature and its record into the model's NAME.json (atomically)."""
-    import json
+    from ground_tools.training.export import update_metadata
 
-    from ground_tools.training.export import write_json_atomic
-
-    meta_path = Path(model_path).with_suffix(".json")
-    metadata = json.loads(meta_path.read_text())
-    metadata["temperature"] = fit.temperature
-    metadata["temperature_fit"] = {
-        "source": source, "frames": fit.frames, "blur_px": list(fit.blur_px), "pixels": fit.pixels,
-        "ece_before": round(fit.ece_before, 5), "ece_after": round(fit.ece_after, 5),
-        "nll_before": round(fit.nll_before, 5), "nll_after": round(fit.nll_after, 5),
-    }
-    write_json_atomic(meta_path, metadata)
+    update_metadata(model_path, {
+        "temperature": fit.temperature,
+        "temperature_fit": {
+            "source": source, "frames": fit.frames, "blur_px": list(fit.blur_px), "pixels": fit.pixels,
+            "ece_before": round(fit.ece_before, 5), "ece_after": round(fit.ece_after, 5),
+            "nll_before": round(fit.nll_before, 5), "nll_after": round(fit.nll_after, 5),
+        },
+    })

@@ -52,6 +52,7 @@ class TrainConfig:
     precision: str = "bf16"  # "bf16" autocast (AMX on recent Xeons, 3x faster here) or "fp32"
     threads: int = 2
     resume: bool = False
+    init_from: Path | None = None  # start from these weights (a state dict or a run checkpoint): fine-tuning
     stop_after_epoch: int | None = None  # end this invocation after that epoch (resume later)
     export_name: str = "model.onnx"
     command: str = ""  # the command line, recorded in the exported metadata
@@ -67,6 +68,8 @@ class TrainConfig:
             raise UserError(f"unknown --lr-schedule {self.lr_schedule!r}; choose constant or cosine")
         if self.loss not in ("ce", "ce+dice"):
             raise UserError(f"unknown --loss {self.loss!r}; choose ce or ce+dice")
+        if self.init_from is not None and self.resume:
+            raise UserError("--init-from starts a new run and --resume continues one: pass only one of them")
         if self.precision not in ("bf16", "fp32"):
             raise UserError(f"unknown --precision {self.precision!r}; choose bf16 or fp32")
 
@@ -205,6 +208,28 @@ def learning_rate_at(config: TrainConfig, step: int, total_steps: int) -> float:
     return floor + 0.5 * (config.learning_rate - floor) * (1.0 + math.cos(math.pi * min(1.0, step / total_steps)))
 
 
+def load_initial_weights(path: Path, architecture: str) -> dict:
+    """The state dict in `path`: a bare one (companion/models/default.pt) or a run's best.pt / last.pt."""
+    import torch
+
+    if not path.is_file():
+        raise UserError(f"--init-from: no such file {path}")
+    try:
+        loaded = torch.load(path, map_location="cpu", weights_only=False)
+    except Exception as exc:  # noqa: BLE001 - any unreadable file is the user's to fix
+        raise UserError(f"--init-from: {path} is not a torch checkpoint ({exc.__class__.__name__})") from None
+    if isinstance(loaded, dict) and "model" in loaded:
+        if loaded.get("architecture", architecture) != architecture:
+            raise UserError(f"--init-from: {path} holds a {loaded['architecture']} model, not {architecture}")
+        loaded = loaded["model"]
+    if not isinstance(loaded, dict):
+        raise UserError(f"--init-from: {path} holds no state dict")
+    expected = build_model(architecture).state_dict()
+    if set(loaded) != set(expected) or any(loaded[k].shape != v.shape for k, v in expected.items()):
+        raise UserError(f"--init-from: the weights in {path} do not fit a {architecture} model")
+    return loaded
+
+
 def _save_atomic(obj, path: Path) -> None:
     import torch
 
@@ -218,6 +243,7 @@ def _config_record(config: TrainConfig) -> dict:
     record["data"] = [str(p) for p in config.data]
     record["val_data"] = [str(p) for p in config.val_data]
     record["out"] = str(config.out)
+    record["init_from"] = None if config.init_from is None else str(config.init_from)
     return record
 
 
@@ -241,6 +267,8 @@ def train(config: TrainConfig, *, progress: bool = True) -> dict:
     fields = sorted({r.field for r in rasters})
     logger.info("training on %d field(s) (%s), %d validation tiles", len(fields), ", ".join(fields), len(split.val))
 
+    initial_weights = None if config.init_from is None else load_initial_weights(Path(config.init_from),
+                                                                                 config.architecture)
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
     model = build_model(config.architecture).to(memory_format=torch.channels_last)
@@ -261,6 +289,9 @@ def train(config: TrainConfig, *, progress: bool = True) -> dict:
         logger.info("resumed from %s after epoch %d", last_path, start_epoch)
     elif last_path.exists():
         raise UserError(f"{out} already holds a training run ({last_path}); pass --resume or choose another --out")
+    elif initial_weights is not None:
+        model.load_state_dict(initial_weights)
+        logger.info("starting from the weights in %s", config.init_from)
 
     import segmentation_models_pytorch as smp
 

@@ -26,6 +26,9 @@ log = logging.getLogger(__name__)
 ORTHOMOSAIC = "orthomosaic.tif"
 MAX_NODATA_SHARE = 0.05  # a frame with more black (no-data) pixels than this is off the mosaic
 POSE_TRIES_PER_FRAME = 50
+# Near-bare frames have few plant pixels and a low, noisy cl; calibrated on them too, the break-point sat below
+# a vegetated frame's cl and the law sped up over the vegetation (seen with the first shipped model).
+DEFAULT_MIN_CR = 0.1
 
 
 def register(subparsers) -> None:
@@ -58,6 +61,9 @@ def register(subparsers) -> None:
     parser.add_argument("--w1-fraction", type=float, default=0.5, metavar="F",
                         help="w1's half-width as a share of the distance from the break-point to the nearer "
                              "cl end (default 0.5)")
+    parser.add_argument("--min-cr", type=float, default=DEFAULT_MIN_CR, metavar="CR",
+                        help="calibrate on the frames with at least this coverage ratio (sharp view), where the "
+                             f"confidence term decides (default {DEFAULT_MIN_CR:g}; 0 uses every frame)")
     parser.set_defaults(handler=run)
 
 
@@ -142,6 +148,8 @@ def _check_args(args: argparse.Namespace) -> list:
         raise UserError(f"--steps must be at least 1, got {args.steps}")
     if args.exposure_ms is not None and not (math.isfinite(args.exposure_ms) and args.exposure_ms > 0):
         raise UserError(f"--exposure-ms must be positive, got {args.exposure_ms}")
+    if not (math.isfinite(args.min_cr) and 0 <= args.min_cr < 1):
+        raise UserError(f"--min-cr must be in [0, 1), got {args.min_cr}")
     if not (math.isfinite(args.w1_fraction) and 0 < args.w1_fraction <= 1):
         raise UserError(f"--w1-fraction must be in (0, 1], got {args.w1_fraction}")
     if args.model is not None and not args.model.is_file():
@@ -164,13 +172,16 @@ def _check_args(args: argparse.Namespace) -> list:
 
 
 def calibrate(segmenter: Any, frames: list[np.ndarray], *, nominal: float, q: float, steps: int = 2,
-              blur_length=None, cr_points=None, w1_fraction: float = 0.5, metrics=None, progress=None):
-    """Measure and fit: returns (sweep, key points). The command's core, without files."""
+              blur_length=None, cr_points=None, w1_fraction: float = 0.5, min_cr: float = 0.0, metrics=None,
+              progress=None):
+    """Measure and fit: returns (sweep, key points), the sweep over the frames with cr >= `min_cr` only.
+    The command's core, without files."""
     from ground_tools.calibration import calibrate_key_points, calibration_speeds, sweep_speeds
     from mission.motion_blur import blur_length_px
 
     sweep = sweep_speeds(segmenter, frames, calibration_speeds(nominal, q, steps=steps),
                          blur_length=blur_length or blur_length_px, metrics=metrics, progress=progress)
+    sweep = sweep.frames_with_cr(min_cr)  # a CalibrationError is a UserError: one line, exit 2
     key_points = calibrate_key_points(sweep.cl_by_speed, nominal=nominal, q=q,
                                       cr_points=tuple(cr_points) if cr_points else None, w1_fraction=w1_fraction,
                                       blur_length=blur_length or blur_length_px)
@@ -178,7 +189,8 @@ def calibrate(segmenter: Any, frames: list[np.ndarray], *, nominal: float, q: fl
 
 
 def calibration_record(sweep, *, model: str, fields: list[str], frames_per_field: int, seed: int,
-                       blur_model: str, w1_fraction: float, temperature: float | None) -> dict[str, Any]:
+                       blur_model: str, w1_fraction: float, temperature: float | None, min_cr: float = 0.0,
+                       frames_sampled: int | None = None) -> dict[str, Any]:
     from overfomo import __version__
 
     table = sweep.table()
@@ -190,6 +202,9 @@ def calibration_record(sweep, *, model: str, fields: list[str], frames_per_field
         "model_temperature": temperature,
         "fields": fields,
         "frames_per_field": frames_per_field,
+        "min_cr": min_cr,
+        "frames_used": int(sweep.cl.shape[1]),
+        "frames_sampled": int(sweep.cl.shape[1]) if frames_sampled is None else frames_sampled,
         "seed": seed,
         "blur_model": blur_model,
         "w1_fraction": w1_fraction,
@@ -209,7 +224,8 @@ def format_report(sweep, key_points, *, nominal: float, q: float) -> str:
     for row in sweep.table():
         lines.append(f"{row['speed_mps']:9.2f}  {row['blur_px']:7.2f}  {row['cl_mean']:7.4f}  {row['cl_std']:6.4f}"
                      f"  {row['cr_mean']:7.4f}")
-    lines.append(f"frames whose cl falls at every faster speed: {sweep.frames_where_cl_falls:.0%}")
+    lines.append(f"frames measured: {sweep.cl.shape[1]}; whose cl falls at every faster speed: "
+                 f"{sweep.frames_where_cl_falls:.0%}")
     lo, mid, hi = key_points.cl_points
     lines.append(f"cl key points: {lo:.4f} (-1, at {nominal + q:g} m/s)  {mid:.4f} (0, at {nominal:g} m/s)  "
                  f"{hi:.4f} (+1, at {nominal - q:g} m/s)")
@@ -251,13 +267,14 @@ def run(args: argparse.Namespace) -> int:
         blur_model = f"physical: L = v t_exp / GSD, t_exp {args.exposure_ms:g} ms, GSD {camera.gsd_m:.5f} m"
     sweep, key_points = calibrate(
         segmenter, frames, nominal=args.nominal, q=args.q, steps=args.steps, blur_length=blur_length,
-        cr_points=args.cr_points, w1_fraction=args.w1_fraction,
+        cr_points=args.cr_points, w1_fraction=args.w1_fraction, min_cr=args.min_cr,
         progress=lambda it: tqdm(it, total=len(frames), desc="measuring cl", unit="frame", file=sys.stderr),
     )
     record = calibration_record(
         sweep, model=str(args.model) if args.model is not None else "default", fields=[f"{f.field.name} ({f.path})" for f in fields],
         frames_per_field=args.frames_per_field, seed=args.seed, blur_model=blur_model,
-        w1_fraction=args.w1_fraction, temperature=_temperature_of(segmenter),
+        w1_fraction=args.w1_fraction, temperature=_temperature_of(segmenter), min_cr=args.min_cr,
+        frames_sampled=len(frames),
     )
     config = LawConfig(kind="overfomo", nominal=args.nominal, q=args.q, key_points=key_points, calibration=record)
     save_law_config(args.out, config)

@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from companion.perception import BACKENDS
+
 DESCRIPTION = """\
 Fly a survey with adaptive speed. Connects to the autopilot through MAVSDK, waits for a position fix and
 home, uploads the mission (a .plan / .waypoints file, or a field folder planned on the spot) and checks it
@@ -41,6 +43,9 @@ def register(subparsers) -> None:
     p.add_argument("--nominal", type=float, metavar="M/S", help="nominal speed (default 3, or the law file's)")
     p.add_argument("--q", type=float, metavar="M/S", help="adaptation range (default 1, or the law file's)")
     p.add_argument("--model", type=Path, metavar="ONNX", help="segmentation model (default: the shipped one)")
+    p.add_argument("--backend", choices=BACKENDS, default="onnxruntime",
+                   help="inference runtime: onnxruntime (default, fp32), openvino (bf16 on AMX CPUs), "
+                        "openvino-int8 (the model's NAME.int8.xml, fastest; needs the openvino extra) or torch")
     p.add_argument("--log", type=Path, metavar="DIR", help="flight log folder (default runs/flight-DATE-TIME)")
     p.add_argument("--auto-start", action="store_true",
                    help="arm, take off and start the mission (SITL, tests); without it the pilot starts it")
@@ -62,7 +67,8 @@ def run(args) -> int:
 
     config = FlyConfig(
         connect=args.connect, camera=args.camera, mission=args.mission, field=args.field, law=args.law,
-        law_config=args.law_config, nominal=args.nominal, q=args.q, model=args.model, log_dir=args.log,
+        law_config=args.law_config, nominal=args.nominal, q=args.q, model=args.model, backend=args.backend,
+        log_dir=args.log,
         auto_start=args.auto_start, max_flight_time_s=args.max_flight_time, max_speed_mps=args.max_speed,
         connect_timeout_s=args.connect_timeout, progress=not args.no_progress,
     )

@@ -66,7 +66,9 @@ def register(subparsers) -> None:
             "OUT/data first. Validation: --val-data fields, else the last --val-fraction of each field's rows.\n\n"
             "Export only: overfomo train --export OUT/best.pt --out model.onnx\n"
             "Temperature scaling of an exported model on held-out fields (frames blurred by 1-11 px), written\n"
-            "into its NAME.json: overfomo train --fit-temperature model.onnx --synthetic 1900-1901"
+            "into its NAME.json: overfomo train --fit-temperature model.onnx --synthetic 1900-1901\n"
+            "Int8 model for the fast onboard route (OpenVINO), calibrated on held-out frames blurred by 1-7 px,\n"
+            "written as NAME.int8.xml/.bin: overfomo train --quantize model.onnx --synthetic 1950-1951"
         ),
     )
     parser.add_argument("--data", type=Path, action="append", default=[], metavar="DIR",
@@ -83,6 +85,9 @@ def register(subparsers) -> None:
                         help="only export this checkpoint to --out (NAME.onnx + NAME.json + NAME.pt)")
     parser.add_argument("--fit-temperature", type=Path, metavar="MODEL",
                         help="only fit MODEL.onnx's temperature on --data / --synthetic fields (not trained on)")
+    parser.add_argument("--quantize", type=Path, metavar="MODEL",
+                        help="write an int8 OpenVINO version of this .onnx model, calibrated on held-out --data/"
+                             "--synthetic fields (needs the openvino extra)")
     parser.add_argument("--architecture", default=DEFAULT_ARCHITECTURE, choices=architecture_names())
     parser.add_argument("--epochs", type=_positive_int, default=20)
     parser.add_argument("--steps-per-epoch", type=_positive_int, default=100)
@@ -108,6 +113,8 @@ def register(subparsers) -> None:
                         help="bf16 autocast (default; ~3x faster on CPUs with AMX) or fp32")
     parser.add_argument("--threads", type=_positive_int, default=2, help="torch CPU threads (default 2)")
     parser.add_argument("--resume", action="store_true", help="continue the run in --out from its last.pt")
+    parser.add_argument("--init-from", type=Path, metavar="WEIGHTS",
+                        help="start a new run from these weights (e.g. companion/models/default.pt) to fine-tune")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar (logs one line an epoch)")
     parser.set_defaults(handler=run)
 
@@ -132,6 +139,8 @@ def run(args) -> int:
     command = "overfomo " + shlex.join(sys.argv[1:]) if sys.argv and "overfomo" in sys.argv[0] else ""
     if args.fit_temperature:
         return _fit_temperature(args, command)
+    if args.quantize:
+        return _quantize(args, command)
     if args.out is None:
         raise UserError("--out is required: the run folder (or, with --export, the .onnx file to write)")
     if args.export:
@@ -162,7 +171,8 @@ def run(args) -> int:
         augment=AugmentConfig(crop_px=args.crop, blur_probability=args.blur_probability,
                               weed_focus_probability=args.weed_focus),
         stop_after_epoch=args.stop_after,
-        precision=args.precision, threads=args.threads, resume=args.resume, command=command,
+        precision=args.precision, threads=args.threads, resume=args.resume, init_from=args.init_from,
+        command=command,
     )
     result = train(config, progress=not args.no_progress)
     for path in result["paths"].values():
@@ -181,19 +191,36 @@ def _synthetic_rasters(seeds: list[int], size: tuple[float, float], gsd_m: float
     return rasters
 
 
-def _fit_temperature(args, command: str) -> int:
-    from companion.perception import Segmenter
+def _held_out_rasters(args, option: str) -> list:
     from ground_tools.training.data import load_sources
-    from ground_tools.training.temperature import cut_frames, fit_model_temperature, store_temperature
     from overfomo.commands.field import parse_size
 
-    segmenter = Segmenter.load(args.fit_temperature)  # checks the model before any long work
     rasters = load_sources(list(args.data)) if args.data else []
     if args.synthetic:
         rasters += _synthetic_rasters(parse_seeds(args.synthetic), parse_size(args.synthetic_size), args.synthetic_gsd)
     if not rasters:
-        raise UserError("--fit-temperature needs held-out fields: --data DIR and/or --synthetic SEEDS")
-    fit = fit_model_temperature(segmenter, cut_frames(rasters), seed=args.seed)
+        raise UserError(f"{option} needs held-out fields: --data DIR and/or --synthetic SEEDS")
+    return rasters
+
+
+def _quantize(args, command: str) -> int:
+    from companion.perception import Segmenter
+    from ground_tools.training.quantize import quantize_model
+    from ground_tools.training.temperature import cut_frames
+
+    Segmenter.load(args.quantize)  # checks the model before any long work
+    frames = [image for image, _ in cut_frames(_held_out_rasters(args, "--quantize"), max_frames=16)]
+    result = quantize_model(args.quantize, frames, source=command)
+    print(f"wrote {result.path} (+ .bin), calibrated on {result.frames} frames x {len(result.blur_px)} blur lengths")
+    return 0
+
+
+def _fit_temperature(args, command: str) -> int:
+    from companion.perception import Segmenter
+    from ground_tools.training.temperature import cut_frames, fit_model_temperature, store_temperature
+
+    segmenter = Segmenter.load(args.fit_temperature)  # checks the model before any long work
+    fit = fit_model_temperature(segmenter, cut_frames(_held_out_rasters(args, "--fit-temperature")), seed=args.seed)
     store_temperature(args.fit_temperature, fit, source=command or "fit_model_temperature")
     print(f"temperature {fit.temperature:.4f}: ECE {fit.ece_before:.4f} -> {fit.ece_after:.4f} "
           f"on {fit.frames} frames x {len(fit.blur_px)} blur lengths ({fit.pixels} pixels)")
