@@ -4,8 +4,8 @@ On held-out synthetic frames (480 x 640, camera GSD; seeds the model never train
 - IoU crop / weed without blur;
 - mean cl (and IoU) against vertical blur of 1, 3, 5, 7, 9, 11 px, before and after temperature scaling;
 - the expected calibration error before and after (pixels pooled over all blur lengths);
-- the law's cl key points calibrated to the model (ground_tools.calibration.calibrate_key_points) for each
-  nominal speed, and G on a typical vegetated frame blurred as at nominal + q and nominal - q.
+- the law's cl key points calibrated to the model as `overfomo calibrate-law` fits them (frames with cr >=
+  --min-cr) for each nominal speed, and G on a typical vegetated frame blurred as at nominal + q and - q.
 
     .venv/bin/python scripts/report_model.py [--model companion/models/default.onnx] [--frames 16]
 """
@@ -24,12 +24,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from companion.perception import DEFAULT_MODEL, Segmenter, frame_metrics, softmax_hwc  # noqa: E402
 from companion.speed_law import KeyPoints, g_value  # noqa: E402
 from ground_tools.calibration import (  # noqa: E402
-    band_edge_g,
     calibrate_key_points,
     calibration_speeds,
     expected_calibration_error,
 )
 from mission.motion_blur import blur_length_px, motion_blur  # noqa: E402
+from overfomo.commands.calibrate_law import DEFAULT_MIN_CR  # noqa: E402
 
 REPORT_SEEDS = (1900, 1901)  # held out: training used 1000-1011, the temperature fit 1950-1951
 BLUR_TABLE_PX = (1, 3, 5, 7, 9, 11)
@@ -85,6 +85,8 @@ def main() -> int:
     parser.add_argument("--frames", type=int, default=16)
     parser.add_argument("--nominals", default="3,4,5", help="nominal speeds to calibrate the law at (q = 1)")
     parser.add_argument("--q", type=float, default=1.0)
+    parser.add_argument("--min-cr", type=float, default=DEFAULT_MIN_CR,
+                        help=f"calibrate the law on frames with at least this cr, as calibrate-law (default {DEFAULT_MIN_CR:g})")
     parser.add_argument("--json", type=Path, help="also write the numbers to this JSON file")
     args = parser.parse_args()
 
@@ -142,51 +144,73 @@ def main() -> int:
                   ece_before=ece_before, ece_after=ece_after, cl_falls_before=falls_before,
                   cl_falls_after=falls_after, frames_where_cl_falls=share)
 
-    # The calibrated law at each nominal speed, and G on a typical vegetated frame at nominal -/+ q: the
-    # vegetated frame (cr >= 0.15) whose cl across the calibration speeds lies nearest the mean cl.
+    # The calibrated law at each nominal speed, and G on a typical vegetated frame at nominal -/+ q. Key points
+    # as `overfomo calibrate-law` fits them (the vegetated frames: cr >= --min-cr at nominal - q) and, for
+    # comparison, from every frame (what the first shipped model's calibration did). The typical frame is
+    # the vegetated frame whose cl across the calibration speeds lies nearest their mean; the share of
+    # vegetated frames with G < 0 at + q and G > 0 at - q says how far that typical frame speaks for the rest.
     def onboard_metrics(index: int, speed: float) -> tuple[float, float]:
         return frame_metrics(softmax_hwc(cache.onboard(index, blur_length_px(speed)), temperature))
 
-    covers = [onboard_metrics(i, 2.0)[0] for i in range(len(frames))]
-    vegetated = [i for i, cr in enumerate(covers) if cr >= 0.15] or list(range(len(frames)))
     report["law"] = []
-    print("\n| nominal | key points cl (lo, mid, hi) | w1 half-width | typical frame (cr) | G at nominal + q | "
-          "G at nominal - q | G, mean-cl frame at cr 0.25: + q, - q | paper law on the typical frame: + q, - q | "
-          "key points from vegetated frames: cl (lo, mid, hi); G on the typical frame at + q, - q |")
+    print(f"\n| nominal | key points cl (lo, mid, hi), frames cr >= {args.min_cr:g} | w1 half-width | typical frame (cr) "
+          "| G at nominal + q | G at nominal - q | vegetated frames with both signs right | paper law on the typical "
+          "frame: + q, - q | key points from all frames: cl (lo, mid, hi); G on the typical frame at + q, - q |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("(cl across frames varies more with what they show than with blur: see `cl_spread` in --json)")
     for nominal in (float(v) for v in args.nominals.split(",")):
         speeds = calibration_speeds(nominal, args.q)
-        cl_table = np.array([[onboard_metrics(i, v)[1] for v in speeds] for i in range(len(frames))])
-        # Calibrated as `overfomo calibrate-law` does (all frames), and on the vegetated frames alone.
+        table = [[onboard_metrics(i, v) for v in speeds] for i in range(len(frames))]
+        cr_table = np.array([[m[0] for m in row] for row in table])
+        cl_table = np.array([[m[1] for m in row] for row in table])
+        vegetated = calibrated = cr_table[:, 0] >= args.min_cr
+        if not calibrated.any():
+            print(f"| {nominal:g} m/s | no frame has cr >= {args.min_cr:g} |")
+            continue
+        cl_by_speed = {v: float(c) for v, c in zip(speeds, cl_table[calibrated].mean(axis=0), strict=True)}
+        cl_by_speed_all = {v: float(c) for v, c in zip(speeds, cl_table.mean(axis=0), strict=True)}
         veg_mean = cl_table[vegetated].mean(axis=0)
-        cl_by_speed = {v: float(c) for v, c in zip(speeds, cl_table.mean(axis=0), strict=True)}
-        cl_by_speed_veg = {v: float(c) for v, c in zip(speeds, veg_mean, strict=True)}
-        key_points = calibrate_key_points(cl_by_speed, nominal=nominal, q=args.q)
-        typical = min(vegetated, key=lambda i: float(np.abs(cl_table[i] - veg_mean).sum()))
-        try:
-            veg_points = calibrate_key_points(cl_by_speed_veg, nominal=nominal, q=args.q)
-        except Exception as exc:  # noqa: BLE001 - report why, keep the rest of the table
-            veg_points, veg_error = None, str(exc)
+        typical = min(np.flatnonzero(vegetated), key=lambda i: float(np.abs(cl_table[i] - veg_mean).sum()))
+        fits = {}
+        for name, by_speed in (("calibrated", cl_by_speed), ("all", cl_by_speed_all)):
+            try:
+                fits[name] = calibrate_key_points(by_speed, nominal=nominal, q=args.q)
+            except Exception as exc:  # noqa: BLE001 - report why, keep the rest of the table
+                fits[name] = str(exc)
         g = {}
-        for name, speed in (("fast", nominal + args.q), ("slow", nominal - args.q)):
-            cr, cl = onboard_metrics(typical, speed)
-            g[name] = (g_value(cr, cl, key_points), g_value(cr, cl, KeyPoints.paper()), cr, cl,
-                       g_value(cr, cl, veg_points) if veg_points else float("nan"))
-        edge = band_edge_g(key_points, cl_by_speed, nominal=nominal, q=args.q)
-        print(f"| {nominal:g} m/s | {', '.join(f'{v:.4f}' for v in key_points.cl_points)} | "
-              f"{key_points.w1_half_width:.4f} | #{typical} ({covers[typical]:.2f}) | {g['fast'][0]:+.3f} | "
-              f"{g['slow'][0]:+.3f} | {edge['fast']:+.3f}, {edge['slow']:+.3f} | "
-              f"{g['fast'][1]:+.3f}, {g['slow'][1]:+.3f} | "
-              + (f"{', '.join(f'{v:.4f}' for v in veg_points.cl_points)}; {g['fast'][4]:+.3f}, {g['slow'][4]:+.3f} |"
-                 if veg_points else f"not calibratable: {veg_error} |"))
-        report["law"].append({"nominal": nominal, "q": args.q, "cl_by_speed": cl_by_speed,
-                              "key_points": key_points.as_dict(), "typical_frame": typical,
-                              "G_fast": g["fast"][0], "G_slow": g["slow"][0], "band_edge_G": edge,
-                              "G_fast_paper": g["fast"][1], "G_slow_paper": g["slow"][1],
-                              "frame_fast": g["fast"][2:4], "frame_slow": g["slow"][2:4],
-                              "vegetated_cl_by_speed": cl_by_speed_veg,
-                              "vegetated_key_points": veg_points.as_dict() if veg_points else None,
-                              "G_fast_vegetated_points": g["fast"][4], "G_slow_vegetated_points": g["slow"][4]})
+        for side, column in (("fast", len(speeds) - 1), ("slow", 0)):
+            cr, cl = float(cr_table[typical, column]), float(cl_table[typical, column])
+            g[side] = {name: g_value(cr, cl, kp) if isinstance(kp, KeyPoints) else float("nan")
+                       for name, kp in (*fits.items(), ("paper", KeyPoints.paper()))}
+            g[side]["frame"] = (cr, cl)
+        key_points, all_points = fits["calibrated"], fits["all"]
+        right_signs = [
+            isinstance(key_points, KeyPoints)
+            and g_value(cr_table[i, -1], cl_table[i, -1], key_points) < 0 < g_value(cr_table[i, 0], cl_table[i, 0], key_points)
+            for i in np.flatnonzero(vegetated)
+        ]
+        if isinstance(key_points, KeyPoints):
+            head = (f"{', '.join(f'{v:.4f}' for v in key_points.cl_points)} | {key_points.w1_half_width:.4f}")
+        else:
+            head = f"not calibratable: {key_points} | -"
+        tail = (f"{', '.join(f'{v:.4f}' for v in all_points.cl_points)}; {g['fast']['all']:+.3f}, {g['slow']['all']:+.3f}"
+                if isinstance(all_points, KeyPoints) else f"not calibratable: {all_points}")
+        print(f"| {nominal:g} m/s | {head} | #{typical} ({cr_table[typical, 0]:.2f}) | {g['fast']['calibrated']:+.3f} | "
+              f"{g['slow']['calibrated']:+.3f} | {sum(right_signs)} of {len(right_signs)} | "
+              f"{g['fast']['paper']:+.3f}, {g['slow']['paper']:+.3f} | {tail} |")
+        report["law"].append({
+            "nominal": nominal, "q": args.q, "min_cr": args.min_cr, "frames_calibrated": int(calibrated.sum()),
+            "cl_by_speed": cl_by_speed, "cl_by_speed_all_frames": cl_by_speed_all,
+            "key_points": key_points.as_dict() if isinstance(key_points, KeyPoints) else key_points,
+            "key_points_all_frames": all_points.as_dict() if isinstance(all_points, KeyPoints) else all_points,
+            "typical_frame": int(typical), "vegetated_frames_with_right_signs": int(sum(right_signs)),
+            "vegetated_frames": len(right_signs),
+            "cl_spread": {"std_across_vegetated_frames_at_nominal": float(cl_table[vegetated, len(speeds) // 2].std()),
+                          "mean_fall_per_frame_over_the_band": float((cl_table[vegetated, 0] - cl_table[vegetated, -1]).mean())}, "frame_fast": g["fast"]["frame"], "frame_slow": g["slow"]["frame"],
+            "G_fast": g["fast"]["calibrated"], "G_slow": g["slow"]["calibrated"],
+            "G_fast_paper": g["fast"]["paper"], "G_slow_paper": g["slow"]["paper"],
+            "G_fast_all_frames": g["fast"]["all"], "G_slow_all_frames": g["slow"]["all"],
+        })
     if args.json:
         args.json.write_text(json.dumps(report, indent=2) + "\n")
     return 0

@@ -14,7 +14,7 @@ DESCRIPTION = """\
 Generate the default synthetic field (seed 1, 30 x 40 m), plan a Spanning-Tree-Coverage survey, fly it twice
 in the built-in simulator (lockstep) at 3 m/s - STC-PA at constant speed and OverFOMO adapting its speed with
 the shipped model and the companion's default law (the paper's key points: the law calibrated for the shipped
-model over all frames flies faster over vegetation, see README) - then stitch each flight's frames into an orthomosaic, segment it,
+model reacts to what a frame shows more than to its blur, see README) - then stitch each flight's frames into an orthomosaic, segment it,
 score it against the field's ground truth, write a report with figures and print a comparison.
 
 Everything goes under --out (default ./overfomo-demo); a second run reuses what is there.
