@@ -2,8 +2,8 @@
 
 `frame_metrics(probs)` is DESIGN.md's definition exactly: cr = share of crop + weed pixels (argmax), cl = mean
 top probability over those pixels, or over all pixels when there are none. `Segmenter` runs an exported
-model (NAME.onnx + NAME.json, optionally NAME.pt) through onnxruntime (default: flying needs no torch),
-OpenVINO, or torch; the temperature stored in NAME.json is applied inside, so callers see calibrated
+model (NAME.onnx + NAME.json, optionally NAME.pt and NAME.int8.xml) through onnxruntime (default: flying
+needs no torch), OpenVINO (bf16, or int8 from NAME.int8.xml: the fastest on Intel CPUs), or torch; the temperature stored in NAME.json is applied inside, so callers see calibrated
 probabilities. `Segmenter.metrics(rgb)` is what the companion calls every frame: it may run the model at a
 reduced input resolution (NAME.json's `onboard.metrics_scale`, chosen where cr and cl agree with the full
 resolution) for speed; `probabilities(rgb)` is always full resolution.

@@ -49,8 +49,9 @@ def comparison_lines(rows: list[dict]) -> list[str]:
     if "stc-pa" in by and "overfomo" in by:
         a, b = by["overfomo"], by["stc-pa"]
         if isinstance(a["flight_time_s"], int | float) and isinstance(b["flight_time_s"], int | float):
-            lines.append(f"OverFOMO flew {(a['flight_time_s'] - b['flight_time_s']) / b['flight_time_s']:+.0%} "
-                         f"the time of STC-PA; IoU weed {fmt(a['iou_weed'])} vs {fmt(b['iou_weed'])}, "
+            change = (a["flight_time_s"] - b["flight_time_s"]) / b["flight_time_s"]
+            lines.append(f"OverFOMO flew {abs(change):.0%} {'less' if change < 0 else 'more'} time than STC-PA; "
+                         f"IoU weed {fmt(a['iou_weed'])} vs {fmt(b['iou_weed'])}, "
                          f"crop {fmt(a['iou_crop'])} vs {fmt(b['iou_crop'])}.")
     return lines
 
