@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import json
+import random
+import select
 import socket
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +18,51 @@ def free_port(kind: int = socket.SOCK_DGRAM) -> int:
     with socket.socket(socket.AF_INET, kind) as sock:
         sock.bind(("127.0.0.1", 0))
         return sock.getsockname()[1]
+
+
+class LossyUdpRelay:
+    """A UDP relay between the bridge (which sends to `port`) and its peer, a GCS or the companion listening on
+    `peer_port`, dropping `loss` of the datagrams each way, deterministically for a seed."""
+
+    def __init__(self, peer_port: int, *, loss: float, seed: int = 1):
+        self.bridge_side = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.bridge_side.bind(("127.0.0.1", 0))
+        self.port = self.bridge_side.getsockname()[1]
+        self.peer_side = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.peer_side.bind(("127.0.0.1", 0))
+        self.peer_address = ("127.0.0.1", peer_port)
+        self.bridge_address = None  # known once the bridge has sent
+        self.loss = loss
+        self.rng = random.Random(seed)
+        self.passed = self.dropped = 0
+        self._halt = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        sockets = [self.bridge_side, self.peer_side]
+        while not self._halt.is_set():
+            ready, _, _ = select.select(sockets, [], [], 0.05)
+            for sock in ready:
+                data, addr = sock.recvfrom(65536)
+                if sock is self.bridge_side:
+                    self.bridge_address = addr
+                    target, out = self.peer_address, self.peer_side
+                else:
+                    target, out = self.bridge_address, self.bridge_side
+                if target is None:
+                    continue  # nowhere to send it yet: not a loss
+                if self.rng.random() < self.loss:
+                    self.dropped += 1
+                    continue
+                self.passed += 1
+                out.sendto(data, target)
+
+    def close(self) -> None:
+        self._halt.set()
+        self._thread.join(2)
+        self.bridge_side.close()
+        self.peer_side.close()
 
 
 def write_field(folder: Path, *, size_m=(12.0, 16.0), gsd_m=0.02, origin=ORIGIN, seed=0,

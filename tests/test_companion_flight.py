@@ -16,8 +16,6 @@ from __future__ import annotations
 import asyncio
 import json
 import os
-import random
-import select
 import signal
 import socket
 import struct
@@ -29,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sitl_fixtures import LossyUdpRelay, free_port
 
 from companion.app import EXIT_OK, FlyConfig, fly
 from companion.flight_log import read_flight_log
@@ -64,12 +63,6 @@ def field_dir(workdir) -> Path:
     return write_synthetic_field(workdir / "field", seed=FIELD_SEED, size_m=FIELD_SIZE)
 
 
-def free_port(kind=socket.SOCK_DGRAM) -> int:
-    with socket.socket(socket.AF_INET, kind) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 class SitlBridge:
     """The real SITL bridge (sitl_bridge.bridge.Bridge) in lockstep, in a background thread of this process:
     MAVLink out to `mavlink_port`, frames served on `camera_port`. `restart()` is a fresh autopilot on the
@@ -101,47 +94,6 @@ class SitlBridge:
         if self.bridge is not None:
             self.bridge.stop()
             self.bridge = None
-
-
-class LossyRelay(threading.Thread):
-    """UDP between the bridge and the companion, dropping `loss` of the datagrams each way (seeded)."""
-
-    def __init__(self, companion_port: int, *, loss: float, seed: int = 0):
-        super().__init__(daemon=True)
-        self.companion = ("127.0.0.1", companion_port)
-        self.bridge_side = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.bridge_side.bind(("127.0.0.1", 0))
-        self.port = self.bridge_side.getsockname()[1]
-        self.companion_side = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.companion_side.bind(("127.0.0.1", 0))
-        self.bridge_addr = None
-        self.loss = loss
-        self.rng = random.Random(seed)
-        self.passed = self.dropped = 0
-        self._halt = threading.Event()
-
-    def run(self) -> None:
-        while not self._halt.is_set():
-            ready, _, _ = select.select([self.bridge_side, self.companion_side], [], [], 0.1)
-            for sock in ready:
-                data, addr = sock.recvfrom(65535)
-                if sock is self.bridge_side:
-                    self.bridge_addr, out, to = addr, self.companion_side, self.companion
-                else:
-                    out, to = self.bridge_side, self.bridge_addr
-                if to is None:
-                    continue
-                if self.rng.random() < self.loss:
-                    self.dropped += 1
-                    continue
-                self.passed += 1
-                out.sendto(data, to)
-
-    def stop(self) -> None:
-        self._halt.set()
-        self.join(2)
-        self.bridge_side.close()
-        self.companion_side.close()
 
 
 class StallingCameraProxy(threading.Thread):
@@ -320,8 +272,7 @@ def run_flight(workdir, field_dir, model, name, *, segmenter=None, relay_loss=No
     relay = proxy = None
     bridge_target = mavlink_port
     if relay_loss is not None:
-        relay = LossyRelay(mavlink_port, loss=relay_loss, seed=1)
-        relay.start()
+        relay = LossyUdpRelay(mavlink_port, loss=relay_loss, seed=1)
         bridge_target = relay.port
     bridge = SitlBridge(field_dir, mavlink_port=bridge_target, camera_port=camera_port, speedup=speedup).start()
     companion_camera = camera_port
@@ -336,7 +287,7 @@ def run_flight(workdir, field_dir, model, name, *, segmenter=None, relay_loss=No
     finally:
         bridge.stop()
         if relay is not None:
-            relay.stop()
+            relay.close()
         if proxy is not None:
             proxy.stop()
     return result, read_flight_log(workdir / name), {"relay": relay, "proxy": proxy}

@@ -45,7 +45,7 @@ def tiny_model(exported_tiny_model, tmp_path):
 
 
 def test_quantized_model_runs_in_openvino_and_agrees_with_fp32(tiny_model, frames):
-    result = quantize_model(tiny_model, frames, blur_px=(1.0, 5.0))
+    result = quantize_model(Segmenter.load(tiny_model), frames, blur_px=(1.0, 5.0))
     assert result.path == tiny_model.with_name("tiny.int8.xml") and result.path.with_suffix(".bin").is_file()
     assert result.inputs == len(frames) * 2
     entry = json.loads(tiny_model.with_suffix(".json").read_text())["int8"]
@@ -70,7 +70,7 @@ def test_int8_backend_without_an_int8_model_says_how_to_make_one(tiny_model):
 
 
 def test_int8_backend_with_a_missing_bin_file_is_a_user_error(tiny_model, frames):
-    quantize_model(tiny_model, frames[:1], blur_px=(1.0,))
+    quantize_model(Segmenter.load(tiny_model), frames[:1], blur_px=(1.0,))
     tiny_model.with_name("tiny.int8.bin").unlink()
     with pytest.raises(UserError, match="missing"):
         Segmenter.load(tiny_model, backend="openvino-int8")

@@ -6,16 +6,14 @@ from __future__ import annotations
 import math
 import os
 import random
-import select
 import socket
 import subprocess
 import sys
-import threading
 import time
 from pathlib import Path
 
 import pytest
-from sitl_fixtures import ORIGIN, CameraClient, Gcs, free_port, waypoint, write_field
+from sitl_fixtures import ORIGIN, CameraClient, Gcs, LossyUdpRelay, free_port, waypoint, write_field
 
 from sitl_bridge.bridge import Bridge, BridgeConfig
 from sitl_bridge.clock import ClockMode
@@ -102,53 +100,10 @@ def test_gcs_flies_a_mission_frames_stream_while_airborne_and_it_exits_on_landin
     assert captured == [h["seq"] for h in headers][: len(captured)] and len(captured) >= len(headers) - 1
 
 
-class LossyRelay:
-    """A UDP relay between the bridge (which sends to `bridge_port`) and a GCS (at `gcs_port`) that drops
-    a fraction of the datagrams each way, deterministically for a seed."""
-
-    def __init__(self, gcs_port: int, drop: float, seed: int = 1):
-        self.to_bridge_side = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.to_bridge_side.bind(("127.0.0.1", 0))
-        self.bridge_port = self.to_bridge_side.getsockname()[1]
-        self.to_gcs_side = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.to_gcs_side.bind(("127.0.0.1", 0))
-        self.gcs_address = ("127.0.0.1", gcs_port)
-        self.bridge_address = None
-        self.rng = random.Random(seed)
-        self.drop = drop
-        self.dropped = self.passed = 0
-        self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._run, daemon=True)
-        self._thread.start()
-
-    def _run(self) -> None:
-        sockets = [self.to_bridge_side, self.to_gcs_side]
-        while not self._stop.is_set():
-            ready, _, _ = select.select(sockets, [], [], 0.05)
-            for sock in ready:
-                data, addr = sock.recvfrom(65536)
-                if sock is self.to_bridge_side:
-                    self.bridge_address = addr
-                    target, out = self.gcs_address, self.to_gcs_side
-                else:
-                    target, out = self.bridge_address, self.to_bridge_side
-                if target is None or self.rng.random() < self.drop:
-                    self.dropped += 1
-                    continue
-                self.passed += 1
-                out.sendto(data, target)
-
-    def close(self) -> None:
-        self._stop.set()
-        self._thread.join(2)
-        self.to_bridge_side.close()
-        self.to_gcs_side.close()
-
-
 def test_500_item_mission_survives_a_link_dropping_20_percent_each_way(field_dir):
     gcs_port = free_port()
-    relay = LossyRelay(gcs_port, drop=0.2)
-    bridge = start_bridge(field_dir, relay.bridge_port, speedup=1.0, clock=ClockMode.REALTIME,
+    relay = LossyUdpRelay(gcs_port, loss=0.2)
+    bridge = start_bridge(field_dir, relay.port, speedup=1.0, clock=ClockMode.REALTIME,
                           mission_retry_s=0.006)
     gcs = Gcs(gcs_port)
     try:

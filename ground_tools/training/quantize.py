@@ -43,19 +43,18 @@ def calibration_inputs(segmenter, frames: Sequence[np.ndarray], blur_px: Sequenc
     return [segmenter.preprocess(motion_blur(frame, length))[0] for frame in frames for length in blur_px]
 
 
-def quantize_model(model_path: Path, frames: Sequence[np.ndarray], *,
+def quantize_model(segmenter, frames: Sequence[np.ndarray], *,
                    blur_px: Sequence[float] = CALIBRATION_BLUR_PX, source: str = "") -> QuantizeResult:
-    """Write NAME.int8.xml/.bin beside NAME.onnx and name it in NAME.json; returns what was written."""
+    """Write NAME.int8.xml/.bin beside the segmenter's NAME.onnx (`companion.perception.Segmenter`, loaded
+    by the caller, who thereby checks the model before the long work) and name it in NAME.json."""
     try:
         import nncf
         import openvino as ov
     except ImportError:
         raise UserError("--quantize needs openvino and nncf: pip install -e '.[openvino]'") from None
-    from companion.perception import Segmenter
     from ground_tools.training.export import update_metadata
 
-    model_path = Path(model_path)
-    segmenter = Segmenter.load(model_path)  # checks the model and its metadata before the long work
+    model_path = Path(segmenter.path)
     if not frames:
         raise UserError("--quantize needs held-out frames to calibrate on")
     inputs = calibration_inputs(segmenter, frames, blur_px)

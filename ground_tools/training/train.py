@@ -208,8 +208,9 @@ def learning_rate_at(config: TrainConfig, step: int, total_steps: int) -> float:
     return floor + 0.5 * (config.learning_rate - floor) * (1.0 + math.cos(math.pi * min(1.0, step / total_steps)))
 
 
-def load_initial_weights(path: Path, architecture: str) -> dict:
-    """The state dict in `path`: a bare one (companion/models/default.pt) or a run's best.pt / last.pt."""
+def load_initial_weights(path: Path, model, architecture: str) -> None:
+    """Load into `model` the weights in `path`: a bare state dict (companion/models/default.pt) or a run's
+    best.pt / last.pt."""
     import torch
 
     if not path.is_file():
@@ -224,10 +225,10 @@ def load_initial_weights(path: Path, architecture: str) -> dict:
         loaded = loaded["model"]
     if not isinstance(loaded, dict):
         raise UserError(f"--init-from: {path} holds no state dict")
-    expected = build_model(architecture).state_dict()
-    if set(loaded) != set(expected) or any(loaded[k].shape != v.shape for k, v in expected.items()):
-        raise UserError(f"--init-from: the weights in {path} do not fit a {architecture} model")
-    return loaded
+    try:
+        model.load_state_dict(loaded)  # strict: every key, every shape
+    except RuntimeError:
+        raise UserError(f"--init-from: the weights in {path} do not fit a {architecture} model") from None
 
 
 def _save_atomic(obj, path: Path) -> None:
@@ -267,11 +268,12 @@ def train(config: TrainConfig, *, progress: bool = True) -> dict:
     fields = sorted({r.field for r in rasters})
     logger.info("training on %d field(s) (%s), %d validation tiles", len(fields), ", ".join(fields), len(split.val))
 
-    initial_weights = None if config.init_from is None else load_initial_weights(Path(config.init_from),
-                                                                                 config.architecture)
+    model = build_model(config.architecture).to(memory_format=torch.channels_last)
+    if config.init_from is not None:  # checked before anything is written
+        load_initial_weights(Path(config.init_from), model, config.architecture)
+        logger.info("starting from the weights in %s", config.init_from)
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
-    model = build_model(config.architecture).to(memory_format=torch.channels_last)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.learning_rate)
     start_epoch, best_score, history = 0, -1.0, []
     last_path = out / CHECKPOINT_LAST
@@ -289,9 +291,6 @@ def train(config: TrainConfig, *, progress: bool = True) -> dict:
         logger.info("resumed from %s after epoch %d", last_path, start_epoch)
     elif last_path.exists():
         raise UserError(f"{out} already holds a training run ({last_path}); pass --resume or choose another --out")
-    elif initial_weights is not None:
-        model.load_state_dict(initial_weights)
-        logger.info("starting from the weights in %s", config.init_from)
 
     import segmentation_models_pytorch as smp
 

@@ -208,9 +208,9 @@ def _quantize(args, command: str) -> int:
     from ground_tools.training.quantize import quantize_model
     from ground_tools.training.temperature import cut_frames
 
-    Segmenter.load(args.quantize)  # checks the model before any long work
+    segmenter = Segmenter.load(args.quantize)  # checks the model before any long work
     frames = [image for image, _ in cut_frames(_held_out_rasters(args, "--quantize"), max_frames=16)]
-    result = quantize_model(args.quantize, frames, source=command)
+    result = quantize_model(segmenter, frames, source=command)
     print(f"wrote {result.path} (+ .bin), calibrated on {result.frames} frames x {len(result.blur_px)} blur lengths")
     return 0
 
