@@ -6,8 +6,9 @@
 #       overfomo-companion --connect serial:///dev/ttyACM0:921600 --camera /dev/video0 \
 #       --mission /data/survey.plan --log /data/flight-001
 #
-# BASE: any Debian bookworm image with Python 3.11 and pip as `python` / `pip`; scripts/build_onboard_image.sh
-# substitutes a local one where Docker Hub cannot be reached.
+# BASE: any Debian bookworm image with Python 3.11 as `python`, with pip or without (the install stage then
+# takes Debian's); scripts/build_onboard_image.sh substitutes a local one, without pip, where Docker Hub cannot
+# be reached. What the image holds, and what it leaves out to stay small: docs/companion.md, "Its size".
 ARG BASE=python:3.11-slim-bookworm
 FROM ${BASE} AS runtime
 
@@ -26,6 +27,9 @@ RUN apt-get update \
 # The install happens in a stage of its own, so that the image keeps the installed package only: not the
 # source, not pip's build folder (each a second copy of the 80 MB of shipped models).
 FROM runtime AS install
+# Debian's pip where the base has none (the local base): only this stage has it, not the image.
+RUN python -m pip --version >/dev/null 2>&1 \
+    || { apt-get update && apt-get install -y --no-install-recommends python3-pip; }
 WORKDIR /src
 COPY pyproject.toml README.md LICENSE ./
 COPY overfomo ./overfomo
@@ -33,13 +37,15 @@ COPY mission ./mission
 COPY companion ./companion
 COPY sitl_bridge ./sitl_bridge
 COPY ground_tools ./ground_tools
+COPY deploy/trim-onboard-lib.sh /usr/local/bin/
 # The onboard install only (no simulator, ground tools or training stack). openvino runs the shipped int8 model
 # (`overfomo fly --backend openvino-int8`); nncf, which makes it, stays out. The model's .pt is for torch, which
-# the image does not have.
+# the image does not have. deploy/trim-onboard-lib.sh then deletes what the onboard commands never load.
 ENV PYTHONPATH=/opt/overfomo/lib
-RUN pip install --target /opt/overfomo/lib ".[onboard]" "openvino>=2024.0" \
+RUN python -m pip install --target /opt/overfomo/lib ".[onboard]" "openvino>=2024.0" \
     && find /opt/overfomo/lib -name "*.pt" -path "*/companion/models/*" -delete \
-    && python -c "import mavsdk, onnxruntime, openvino, cv2; print('mavsdk', mavsdk.__version__, 'onnxruntime', onnxruntime.__version__)" \
+    && trim-onboard-lib.sh /opt/overfomo/lib \
+    && python -c "import mavsdk, onnxruntime, openvino, cv2; from pymavlink import mavutil; print('mavsdk', mavsdk.__version__, 'onnxruntime', onnxruntime.__version__, 'openvino on', openvino.Core().available_devices)" \
     && for heavy in torch matplotlib skimage rasterio scipy; do \
          ! python -c "import $heavy" 2>/dev/null || { echo "$heavy must not be in the onboard image" >&2; exit 1; }; \
        done

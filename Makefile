@@ -29,11 +29,13 @@ demo: $(VENV)/.base
 
 # ruff format owns the layout (line length 110; long string literals stay as written), ruff check the rules;
 # lint-imports checks the import contracts in pyproject.toml ([tool.importlinter]); --no-cache writes nothing.
+# pytest-xdist runs one worker per core; --dist loadfile keeps a file's tests (and its module-scoped flights)
+# on one worker, so no shared flight is flown twice. Most end-to-end tests wait on sockets and lockstep acks.
 test: $(VENV)/.train
 	$(VENV)/bin/ruff format --check .
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/lint-imports --no-cache
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto --dist loadfile
 
 lint: $(VENV)/.train
 	$(VENV)/bin/ruff format --check .

@@ -1,6 +1,8 @@
 """The speed adaptation while the vehicle flies: the planner and the commander (companion.control) tied to
 the link. It sends DO_CHANGE_SPEED, watches the vehicle (mode changes, mission progress, the frame
-watchdog) beside the frame loop, keeps the flight-time budget and sends the vehicle home when it must.
+watchdog) beside the frame loop, keeps the flight-time budget and sends the vehicle home when it must. The
+guards for real vehicles (companion.guards) run here too: a stalled or rejected mission, the battery left
+against the path left, the autopilot's failsafes (after which the companion commands nothing).
 """
 
 from __future__ import annotations
@@ -12,6 +14,18 @@ import math
 from pymavlink.dialects.v20 import common as mavlink
 
 from companion.control import MISSION_MODE, SpeedCommander, SpeedPlanner, budget_verdict, remaining_path_m
+from companion.guards import (
+    HOLD,
+    LAND,
+    RTL,
+    BatteryTrend,
+    FailsafeMonitor,
+    GuardConfig,
+    MissionWatchdog,
+    along_path_m,
+    battery_verdict,
+    mission_rejection_text,
+)
 from companion.mavsdk_native import CommandFailed
 from companion.preflight import FlightPlan
 from companion.tasks import BackgroundTasks
@@ -26,9 +40,18 @@ class SpeedControl:
     started."""
 
     def __init__(
-        self, link, plan: FlightPlan, planner: SpeedPlanner, raw_mission: list, *, events, progress=None
+        self,
+        link,
+        plan: FlightPlan,
+        planner: SpeedPlanner,
+        raw_mission: list,
+        *,
+        events,
+        progress=None,
+        guards: GuardConfig | None = None,
     ):
         self.link, self.plan, self.planner = link, plan, planner
+        self.guards = guards or GuardConfig()
         self.raw_mission = raw_mission
         self.events, self.progress = events, progress
         self.commander = SpeedCommander(min_step_mps=plan.limits.min_step_mps)
@@ -58,6 +81,16 @@ class SpeedControl:
         self._progress_shown = -1
         self._background = BackgroundTasks()
         self._stopping = False
+        # The guards. STATUSTEXTs from before this flight's upload are about another mission.
+        self.watchdog = MissionWatchdog(self.guards.stall_after_s, self.guards.min_progress_m)
+        self.failsafe = FailsafeMonitor()
+        self.battery = BatteryTrend()
+        self.hold_reason: str | None = None  # why the companion switched the vehicle to Hold, if it did
+        self._texts_seen = len(link.state.status_texts)
+        self._rejection: str | None = None  # the autopilot's words rejecting the mission
+        self._floors: dict[str, float | None] = {}  # the speed floors' sources: budget, battery
+        self._path_m = remaining_path_m((0.0, 0.0), [(e, n) for _, e, n in plan.waypoints], 0)
+        self.mission_returns = any(int(item.command) in RETURN_COMMANDS for item in raw_mission)
 
     @property
     def adapting(self) -> bool:
@@ -93,6 +126,8 @@ class SpeedControl:
     async def return_to_launch(self, why: str) -> None:
         if self.return_reason is not None:
             return
+        if self._in_failsafe(f"return to launch ({why})"):
+            return
         self.return_reason = why
         self.events("rtl", f"return to launch: {why}")
         try:
@@ -100,15 +135,53 @@ class SpeedControl:
         except CommandFailed as exc:
             self.events("rtl_refused", f"return to launch refused: {exc}")
 
+    async def hold(self, why: str) -> None:
+        if self.hold_reason is not None or self._in_failsafe(f"hold ({why})"):
+            return
+        self.hold_reason = why
+        self.events("hold", f"hold: {why}")
+        try:
+            await self.link.hold()
+        except CommandFailed as exc:
+            self.events("hold_refused", f"hold refused: {exc}")
+
+    async def land(self, why: str) -> None:
+        if self.return_reason is not None or self._in_failsafe(f"land ({why})"):
+            return
+        self.return_reason = why
+        self.events("land", f"land: {why}")
+        try:
+            await self.link.land()
+        except CommandFailed as exc:
+            self.events("land_refused", f"land refused: {exc}")
+
+    async def end_of_mission(self, why: str) -> None:
+        """The mission ended without returning (no RTL / LAND item): what --on-end asks for."""
+        action = self.guards.on_end
+        if action == HOLD:
+            await self.hold(f"{why} (--on-end hold)")
+        elif action == LAND:
+            await self.land(why)
+        else:
+            await self.return_to_launch(why)
+
+    def _in_failsafe(self, what: str) -> bool:
+        """Never fight the autopilot: in a failsafe it alone decides where the vehicle goes."""
+        if not self.failsafe.active:
+            return False
+        self.events("command_withheld", f"{what} not sent: the autopilot is in a failsafe")
+        return True
+
     # -- the vehicle, as it changes ------------------------------------------------------------------------
 
     async def watch(self) -> None:
         """Observes the vehicle on every telemetry update, whatever goes wrong in one: a flying vehicle needs
-        its watcher."""
+        its watcher. It looks once at the start, so the state the flight starts from is always seen (not only
+        when some telemetry happened to come before the first command changed it)."""
         while not self._stopping:
             try:
-                await self.link.state.next_change(0.5)
                 await self.observe()
+                await self.link.state.next_change(0.5)
             except asyncio.CancelledError:
                 raise
             except Exception as exc:  # logged (traceback in debug), then back to watching
@@ -176,6 +249,121 @@ class SpeedControl:
                     if state.mission_finished
                     else "survey done, the mission's return leg began: adaptation stopped",
                 )
+        await self._guard()
+
+    # -- the guards (companion.guards) -----------------------------------------------------------------------
+
+    async def _guard(self) -> None:
+        state, t = self.link.state, self.link.vehicle_time
+        texts, self._texts_seen = state.status_texts[self._texts_seen :], len(state.status_texts)
+        started = self.failsafe.observe_status(state.system_status)
+        for text in texts:
+            started = self.failsafe.observe_text(text) or started
+            if mission_rejection_text(text) and self._rejection is None:
+                self._rejection = text.strip()
+        if started:
+            self.commander.halt(f"autopilot failsafe: {started}")
+            self.events(
+                "failsafe",
+                f"autopilot failsafe ({started}): adaptation stopped; no more speed or mode commands "
+                "from the companion",
+                reason=started,
+            )
+        if self.failsafe.active or t is None:
+            return
+        flying_mission = (
+            self.mission_started and state.mode == MISSION_MODE and not self.commander.mission_finished
+        )
+        if not flying_mission or self.return_reason is not None or self.hold_reason is not None:
+            self.watchdog.pause()
+            return
+        if self.commander.halted is None:
+            if self._rejection is not None:
+                await self._stall(f"the autopilot rejected the mission: {self._rejection}")
+                return
+            here = self._here()
+            if here is not None:
+                along = along_path_m(self._remaining_m(here, state.mission_current), self._path_m)
+                reason = self.watchdog.observe(t, state.mission_current, along)
+                if reason:
+                    await self._stall(reason)
+                    return
+        await self._check_battery(t, state)
+
+    def _here(self) -> tuple[float, float] | None:
+        latest = self.link.positions.latest
+        if latest is None or not (math.isfinite(latest.lat) and math.isfinite(latest.lon)):
+            return None
+        return self.plan.local.to_local(latest.lat, latest.lon)
+
+    def _remaining_m(self, here: tuple[float, float], current: int, *, home: bool = False) -> float:
+        ahead = [(e, n) for seq, e, n in self.plan.waypoints if seq >= current]
+        return remaining_path_m(here, ahead, 0, home=(0.0, 0.0) if home else None)
+
+    async def _stall(self, reason: str) -> None:
+        """The mission does not go on: stop adapting, say why, act per --on-stall."""
+        action = self.guards.on_stall
+        self.commander.halt(f"mission stalled: {reason}")
+        self.watchdog.fired = True
+        self.events(
+            "stall",
+            f"mission stalled: {reason}; adaptation stopped, --on-stall {action}",
+            reason=reason,
+            action=action,
+        )
+        if action == RTL:
+            await self.return_to_launch(f"mission stalled: {reason}")
+        elif action == HOLD:
+            await self.hold(f"mission stalled: {reason}")
+
+    async def _check_battery(self, t: float, state) -> None:
+        """The battery left, less the reserve, against the rest of the path and the way home."""
+        reserve = self.guards.battery_reserve_pct
+        if reserve is None or state.battery_pct is None or not state.in_air:
+            return
+        self.battery.observe(t, state.battery_pct)
+        here = self._here()
+        if here is None:
+            return
+        limits = self.plan.limits
+        ahead = [(e, n) for seq, e, n in self.plan.waypoints if seq >= state.mission_current]
+        path_m = self._remaining_m(here, state.mission_current)
+        home_m = math.dist(ahead[-1] if ahead else here, (0.0, 0.0))
+        verdict = battery_verdict(
+            remaining_pct=state.battery_pct,
+            reserve_pct=reserve,
+            rate_pct_per_s=self.battery.rate_pct_per_s,
+            remaining_path_m=path_m,
+            home_m=home_m,
+            low=limits.low,
+            high=limits.high,
+            return_speed_mps=limits.nominal,
+        )
+        if verdict.return_now:
+            self.commander.halt(f"battery: {verdict.reason}")
+            self.events(
+                "battery_rtl", f"{verdict.reason}: returning to launch", battery_pct=state.battery_pct
+            )
+            await self.return_to_launch(f"battery reserve {reserve:.0f} %")
+            return
+        floor = self._floors.get("battery")
+        if verdict.floor is not None and (floor is None or abs(verdict.floor - floor) > 0.05):
+            self.events(
+                "battery_floor",
+                f"battery {state.battery_pct:.0f} % left, reserve {reserve:.0f} %: speed floor raised to "
+                f"{verdict.floor:.2f} m/s",
+                floor=verdict.floor,
+            )
+            self._set_floor("battery", verdict.floor)
+            await self.send(self.planner.target, "battery floor")
+        elif verdict.floor is None and floor is not None:
+            self._set_floor("battery", None)
+
+    def _set_floor(self, source: str, floor: float | None) -> None:
+        """The planner flies above the highest floor any guard asks for."""
+        self._floors[source] = floor
+        floors = [f for f in self._floors.values() if f is not None]
+        self.planner.set_floor(max(floors) if floors else None)
 
     async def _watchdog(self) -> None:
         """Frames that stopped coming: back to nominal. Runs on every telemetry update, so its clock (the
@@ -205,6 +393,8 @@ class SpeedControl:
         self.mission_started = False
         self.survey_begun = False
         self.commander = SpeedCommander(min_step_mps=self.plan.limits.min_step_mps)
+        self.watchdog = MissionWatchdog(self.guards.stall_after_s, self.guards.min_progress_m)
+        self.battery = BatteryTrend()
         first_waypoint = min((seq for seq, *_ in self.plan.waypoints if seq > 0), default=0)
         return max(first_waypoint, self._last_mission_current - 1)
 
@@ -244,16 +434,16 @@ class SpeedControl:
                 )
                 self._background.spawn(self.return_to_launch("flight-time budget"), name="budget-rtl")
             return
-        floor = self.planner.floor
+        floor = self._floors.get("budget")
         if verdict.floor is not None and (floor is None or abs(verdict.floor - floor) > 0.05):
             self.events(
                 "budget_floor",
                 f"flight-time budget: speed floor raised to {verdict.floor:.2f} m/s",
                 floor=verdict.floor,
             )
-            self.planner.set_floor(verdict.floor)
+            self._set_floor("budget", verdict.floor)
         elif verdict.floor is None and floor is not None:
-            self.planner.set_floor(None)
+            self._set_floor("budget", None)
 
     async def close(self) -> None:
         """Stop watching; a return-to-launch still waiting for its ack gets the command timeout to finish."""

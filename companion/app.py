@@ -222,7 +222,13 @@ class Flight:
         self.config, self.link, self.plan, self.events, self.progress = config, link, plan, events, progress
         self.raw_mission = [to_mavsdk_item(item) for item in plan.mission.items]
         self.control = SpeedControl(
-            link, plan, SpeedPlanner(law.law, plan.limits), self.raw_mission, events=events, progress=progress
+            link,
+            plan,
+            SpeedPlanner(law.law, plan.limits),
+            self.raw_mission,
+            events=events,
+            progress=progress,
+            guards=config.guards,
         )
         self.latest = LatestFrame(camera, on_event=events)
         self.pipeline = FramePipeline(
@@ -366,6 +372,9 @@ class Flight:
             mission_finished=control.commander.mission_finished,
             camera_ended=self.latest.ended,
             return_reason=control.return_reason,
+            hold_reason=control.hold_reason,
+            failsafe=control.failsafe.reason,
+            mission_returns=control.mission_returns,
         )
 
     async def _loop(self) -> None:
@@ -383,13 +392,16 @@ class Flight:
                 control.planner.on_frame(self.link.vehicle_time or 0.0, None, None, failure="camera ended")
                 await control.send(control.planner.target, "camera ended")
             elif verdict.action == RETURN:
-                await control.return_to_launch(verdict.reason)
+                await control.end_of_mission(verdict.reason)
             elif verdict.action == RESUME and not await self._resume_after_reboot():
                 return
 
     async def _resume_after_reboot(self) -> bool:
         """The autopilot restarted (its clock went back): its mission and state are gone. Upload the mission
         again and go on from the leg that was interrupted (--auto-start), or wait for the pilot."""
+        if self.control.failsafe.active:  # arming and taking off again would fight the autopilot
+            self.events("autopilot_restarted", "the autopilot restarted after a failsafe: not resuming")
+            return self._finish("the autopilot restarted after a failsafe; not resumed", EXIT_ABORTED)
         resume_at = self.control.autopilot_restarted()
         self.events(
             "autopilot_restarted",

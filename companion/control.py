@@ -8,7 +8,8 @@ Three small parts, each fed by the app with plain values (times are seconds of v
   flight-time budget can raise the speed floor.
 - `SpeedCommander` decides when a DO_CHANGE_SPEED goes out: only while the vehicle flies AUTO.MISSION,
   only when the target moved by more than `min_step`, and again after every mode change, mission resume or
-  reconnection (autopilots reset the cruise speed then); never after the mission has ended.
+  reconnection (autopilots reset the cruise speed then); never after the mission has ended, and never
+  after a guard (companion.guards) stopped the adaptation.
 - `budget_verdict` / `remaining_path_m`: will the rest of the path fit in the flight-time budget?
 """
 
@@ -206,11 +207,19 @@ class SpeedCommander:
     mission_finished: bool = False
     acked_speed: float | None = None  # the cruise speed the autopilot confirmed, None when unknown
     entered_mission: bool = False
+    halted: str | None = None  # why a guard stopped the adaptation for good (a stall, a failsafe)
     events: list[str] = field(default_factory=list)
 
     @property
     def adapting(self) -> bool:
-        return self.mode == MISSION_MODE and not self.mission_finished
+        return self.mode == MISSION_MODE and not self.mission_finished and self.halted is None
+
+    def halt(self, reason: str) -> bool:
+        """Stop adapting for the rest of the flight; False if it had already stopped for another reason."""
+        if self.halted is not None:
+            return False
+        self.halted = reason
+        return True
 
     def observe_mode(self, mode: str) -> str | None:
         """A new flight mode: returns what it means for adaptation (for the log), or None if no change."""

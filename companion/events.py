@@ -27,6 +27,12 @@ WARNING_EVENTS = frozenset(
         "log_error",
         "camera_ended",
         "camera_gone",
+        "stall",  # companion.guards
+        "failsafe",
+        "battery_rtl",
+        "command_withheld",
+        "hold_refused",
+        "land_refused",
     }
 )
 

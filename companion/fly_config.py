@@ -5,11 +5,13 @@ companion.app flies it; the CLI (overfomo.commands.fly) builds it from the comma
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
 from companion.cameras import DEFAULT_CAMERA_URL
+from companion.guards import GuardConfig
 from companion.model_info import DEFAULT_MODEL
 
 
@@ -52,6 +54,8 @@ class FlyConfig:
     progress: bool = True
     live_view: str | None = None  # HOST:PORT: serve the live view (companion.live_view) from the flight
     live_view_token: str | None = None  # the token its pages must present
+    # the guards for real vehicles (companion.guards): a stalled mission, its end, the battery
+    guards: GuardConfig = dataclasses.field(default_factory=GuardConfig)  # (`field` is a field's name here)
 
 
 def default_log_dir() -> Path:

@@ -1,7 +1,8 @@
 """The link to the autopilot, through MAVSDK (PyPI `mavsdk` >= 4, the native binding).
 
 `VehicleLink` connects, keeps a `VehicleState` (companion.vehicle_state) current from telemetry watchers
-(flight mode, armed, in air, mission progress, home, connection), records timestamped positions for geotagging (GLOBAL_POSITION_INT
+(flight mode, armed, in air, mission progress, home, connection, the autopilot's
+system status, battery, STATUSTEXTs), records timestamped positions for geotagging (GLOBAL_POSITION_INT
 through MavlinkDirect, which keeps the message's `time_boot_ms`; companion.geotag), and sends commands.
 Every wait is bounded; every refusal comes back as a `CommandFailed` naming the call and MAVSDK's result,
 never as a traceback. MAVSDK keeps the connection: when an autopilot reboots or a link comes back, its
@@ -133,6 +134,8 @@ class VehicleLink:
         self._watch(self._watch_direct("MISSION_ITEM_REACHED", self.state.on_item_reached), "item-reached")
         self._watch(self._watch_direct("MISSION_CURRENT", self.state.on_mission_current), "mission-current")
         self._watch(self._watch_direct("GPS_RAW_INT", self.state.on_gps_raw), "gps-raw")
+        self._watch(self._watch_direct("HEARTBEAT", self.state.on_heartbeat), "heartbeat")
+        self._watch(self._watch_direct("BATTERY_STATUS", self.state.on_battery_status), "battery")
         for name, subscription, handler in (
             ("flight-mode", "flight_mode", self.state.on_mode),
             ("armed", "armed", self.state.on_armed),
@@ -261,6 +264,7 @@ class VehicleLink:
         # What the autopilot says (arming refused, failsafes, mission events) belongs in the flight log.
         kind = getattr(getattr(status, "type", None), "name", "INFO")
         self._on_event("vehicle", f"vehicle {kind.lower()}: {status.text}")
+        self.state.on_status_text(str(status.text))
 
     @property
     def vehicle_time(self) -> float | None:
@@ -286,7 +290,9 @@ class VehicleLink:
         deadline = loop.time() + wait_s
         while True:
             latest = self.positions.latest
-            if latest is not None and latest.t >= t - 1e-6:
+            # time_boot_ms counts whole milliseconds, truncated: the sample of instant t may read up to 1 ms
+            # early (waiting for a later one waits out wait_s in lockstep, where none comes before the ack).
+            if latest is not None and latest.t >= t - 1e-3 - 1e-6:
                 break
             remaining = deadline - loop.time()
             if remaining <= 0:
@@ -343,6 +349,9 @@ class VehicleLink:
 
     async def hold(self) -> None:
         await self._action("hold")
+
+    async def land(self) -> None:
+        await self._action("land")
 
     async def start_mission(self) -> None:
         await self._native.command(

@@ -25,6 +25,11 @@ class VehicleView:
     mission_finished: bool  # the survey part is over (companion.control.SpeedCommander)
     camera_ended: bool = False
     return_reason: str | None = None  # why the companion sent it home, if it did
+    hold_reason: str | None = None  # why the companion switched it to Hold, if it did (a stall, --on-end)
+    failsafe: str | None = (
+        None  # the autopilot's failsafe, if it went into one: the companion commands nothing
+    )
+    mission_returns: bool = True  # the mission ends in RTL / LAND: the autopilot brings the vehicle back
 
 
 @dataclass(frozen=True)
@@ -37,7 +42,7 @@ class Verdict:
 
 FLY_ON = "fly on"
 FINISH = "finish"
-RETURN = "return to launch"  # the mission is over but the vehicle loiters: send it home
+RETURN = "return to launch"  # the mission is over but the vehicle loiters: what --on-end asks (RTL)
 RESUME = "resume after reboot"  # the autopilot restarted: upload again, go on from the interrupted leg
 CAMERA_ENDED = "camera ended"  # adapting is over: fly on at nominal until the mission ends
 
@@ -81,11 +86,26 @@ class FlightOutcome:
         self._lost_since = None
         if view.reboot_pending:
             return Verdict(RESUME)
+        if view.hold_reason is not None and view.failsafe is None:
+            if view.mission_finished:
+                return _finish(
+                    f"mission complete; the vehicle holds at its end ({view.hold_reason})", EXIT_OK
+                )
+            return _finish(f"{view.hold_reason}: the vehicle holds, the pilot has it", EXIT_ABORTED)
         if view.mission_finished:
             if self._end_deadline is None:
                 self._end_deadline = now + rules.end_timeout_s
-                if rules.auto_start and view.in_air and view.mode not in (*RETURN_MODES, MISSION_MODE):
-                    return Verdict(RETURN, reason="mission finished")  # it loiters at the last waypoint
+                # It loiters at the last waypoint: PX4 stays in AUTO.MISSION there (mission_base.cpp), other
+                # autopilots switch to Hold. A mission that returns by itself switches to RTL / LAND next.
+                loitering = view.mode != MISSION_MODE or not view.mission_returns
+                if (
+                    rules.auto_start
+                    and view.in_air
+                    and view.failsafe is None
+                    and view.mode not in RETURN_MODES
+                    and loitering
+                ):
+                    return Verdict(RETURN, reason="mission finished")
             # Landed: on the ground, or disarmed (the landed-state message may be lost; a landed vehicle
             # disarms itself within seconds).
             if not view.in_air or not view.armed or not rules.auto_start:
@@ -94,12 +114,15 @@ class FlightOutcome:
                 return _finish("mission complete; the landing was not seen", EXIT_OK)
         elif view.mission_started and view.mode in RETURN_MODES:
             if not view.in_air:
-                why = f" ({view.return_reason})" if view.return_reason else ""
-                return _finish(f"the vehicle returned and landed before the mission's end{why}", EXIT_ABORTED)
+                return _finish(
+                    f"the vehicle returned and landed before the mission's end{_why(view)}", EXIT_ABORTED
+                )
         elif view.mission_started and not view.in_air and not view.armed:
             self._landed_since = self._landed_since if self._landed_since is not None else now
             if now - self._landed_since > rules.landed_debounce_s:
-                return _finish("the vehicle landed and disarmed before the mission's end", EXIT_ABORTED)
+                return _finish(
+                    f"the vehicle landed and disarmed before the mission's end{_why(view)}", EXIT_ABORTED
+                )
         else:
             self._landed_since = None
         return Verdict(FLY_ON)
@@ -112,6 +135,11 @@ class FlightOutcome:
         if now > self._camera_deadline:
             return _finish("the camera stopped and the mission did not end in time", EXIT_ABORTED)
         return Verdict(FLY_ON)
+
+
+def _why(view: VehicleView) -> str:
+    reason = view.return_reason or (f"autopilot failsafe: {view.failsafe}" if view.failsafe else None)
+    return f" ({reason})" if reason else ""
 
 
 def _finish(outcome: str, exit_code: int) -> Verdict:

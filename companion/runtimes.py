@@ -77,6 +77,9 @@ class OnnxRuntimeRunner(Runner):
             options.intra_op_num_threads = threads
             options.inter_op_num_threads = 1
         options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        # Idle pool threads sleep instead of spinning: on a busy host (training runs, the simulator) a spinning
+        # thread takes the core the working thread needs. Measured on 2 loaded cores: 15-25 % faster, same logits.
+        options.add_session_config_entry("session.intra_op.allow_spinning", "0")
         try:
             self._session = ort.InferenceSession(str(model), options, providers=["CPUExecutionProvider"])
         except Exception as exc:  # noqa: BLE001 - onnxruntime raises its own untyped errors for bad files

@@ -40,6 +40,9 @@ class VehicleState:
     mission_state: int = 0  # MISSION_CURRENT.mission_state (MAVLink 2 extension), 0 unknown
     reboots: int = 0
     gnss_accuracy_m: float | None = None  # the latest GPS_RAW_INT.h_acc with a 3D fix; None: not stated
+    system_status: int = mavlink.MAV_STATE_UNINIT  # the autopilot's HEARTBEAT.system_status
+    battery_pct: float | None = None  # BATTERY_STATUS.battery_remaining; None: not reported
+    status_texts: list[str] = field(default_factory=list)  # every STATUSTEXT, in order (guards read them)
     version: int = 0  # bumped on every update
     _waiters: list = field(default_factory=list, repr=False)
 
@@ -87,6 +90,20 @@ class VehicleState:
         if self.mission_state in (mavlink.MISSION_STATE_NO_MISSION, mavlink.MISSION_STATE_NOT_STARTED):
             # a fresh upload or a reboot
             self.last_reached = -1
+
+    def on_heartbeat(self, fields: dict) -> None:
+        # Only the autopilot's heartbeat says its state: not a ground station's, a camera's or a gimbal's.
+        if int(fields.get("autopilot", mavlink.MAV_AUTOPILOT_INVALID)) == mavlink.MAV_AUTOPILOT_INVALID:
+            return
+        self.system_status = int(fields.get("system_status", self.system_status))
+
+    def on_battery_status(self, fields: dict) -> None:
+        remaining = int(fields.get("battery_remaining", -1))
+        if 0 <= remaining <= 100:  # -1: the autopilot does not know
+            self.battery_pct = float(remaining)
+
+    def on_status_text(self, text: str) -> None:
+        self.status_texts.append(text)
 
     # -- MAVSDK telemetry values ---------------------------------------------------------------------------
 

@@ -4,14 +4,16 @@ The shape of OpenSfM / COLMAP, shrunk to nadir frames over a flat field at const
 similarity per frame is the whole model: features per frame (ORB) -> candidate pairs from the geotags
 (footprints that overlap when grown by a margin for the GNSS error; the best-overlapping neighbour in each of
 four directions, so the graph links both along and across the lanes without all pairs) -> matches with
-geometric verification (ratio test, then a RANSAC similarity, `cv2.estimateAffinePartial2D`) -> one sparse
-least-squares solve over every frame's correction, in which each verified pair pulls four points of its
-overlap together and each geotag is a prior weighted by its accuracy.
+geometric verification, coarse to fine (ratio test from a few of one frame's features, a RANSAC similarity,
+`cv2.estimateAffinePartial2D`, then every feature matched where that similarity puts it and fitted again)
+-> one sparse least-squares solve over every frame's correction, in which each verified pair pulls four
+points of its overlap together and each geotag is a prior weighted by its accuracy.
 
 A frame's correction is a similarity about its geotag centre, linear in its four numbers (solve_poses), so
 the solve is one sparse linear system (scipy.sparse), reweighted a few times against outlying pairs. A frame
 no verified pair reaches keeps its geotag.
-Only features are kept between the passes (about 16 kB a frame), never images.
+Only features are kept between the passes (about 16 kB a frame), never images; features are detected once
+per frame, on its grey image reduced 2x.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 
 import numpy as np
 
@@ -30,6 +33,7 @@ from mission.progress import ProgressCallback, no_progress
 log = logging.getLogger(__name__)
 
 DEFAULT_GNSS_SIGMA_M = 2.0  # a GNSS receiver without RTK: 1 to 3 m
+_POPCOUNT = np.array([bin(byte).count("1") for byte in range(256)], dtype=np.uint8)  # set bits of a byte
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -39,6 +43,9 @@ class RegistrationConfig:
     scale_sigma: float = 0.02  # the altitude's relative accuracy (barometer: 20 cm at 10 m)
     match_sigma_px: float = 1.0  # a verified match's accuracy
     max_features: int = 500
+    coarse_features: int = 150  # a pair's similarity is first sought for this many of frame i's features
+    guided_candidates: int = 4  # then each feature is matched among this many neighbours where it lands
+    guided_max_hamming: int = 64  # of 256 bits; unrelated ORB descriptors differ in about 128
     feature_scale: float = 0.5  # detect on frames reduced by this factor: 4x fewer pixels, sub-pixel enough
     ratio: float = 0.8  # Lowe's ratio test
     ransac_px: float = 3.0
@@ -54,7 +61,7 @@ class RegistrationConfig:
 
 @dataclass(frozen=True)
 class Features:
-    points: np.ndarray  # N x 2 float32, full-resolution pixel centres (x = column, y = row)
+    points: np.ndarray  # N x 2 float32, full-resolution pixel centres (x = column, y = row), strongest first
     descriptors: np.ndarray | None  # N x 32 uint8 (ORB)
 
 
@@ -106,46 +113,53 @@ def footprint(pose: FramePose, width: int, height: int, grow_m: float = 0.0) -> 
     return (frame_to_ground(pose, width, height) @ corners.T).T[:, :2]
 
 
-def _overlap_area(a: np.ndarray, b: np.ndarray) -> float:
-    import cv2
-
-    area, _ = cv2.intersectConvexConvex(a.astype(np.float32), b.astype(np.float32))
-    return float(area)
-
-
 def candidate_pairs(
     poses: Sequence[FramePose], width: int, height: int, *, margin_m: float
 ) -> list[tuple[int, int]]:
     """Pairs (i < j) worth matching. Candidates are frames whose footprints, grown by `margin_m`, overlap;
     of those each frame keeps the one it overlaps most (by geotag) in each of four directions (ahead,
     behind, left, right of its heading), so a slow flight does not spend its matching on its near-identical
-    next frames while the lanes beside it go unlinked."""
+    next frames while the lanes beside it go unlinked. All pairs' overlaps at once (shapely's vectorised
+    GEOS): one polygon intersection per pair in Python cost more than the matching on a slow flight."""
+    import shapely
     from scipy.spatial import cKDTree
 
     if len(poses) < 2:
         return []
     centres = np.array([(p.east, p.north) for p in poses])
     reach = math.hypot(width, height) * max(p.gsd_m for p in poses) + 2.0 * margin_m
-    tree = cKDTree(centres)
-    plain = [footprint(p, width, height) for p in poses]
-    grown = [footprint(p, width, height, margin_m) for p in poses]
+    near = cKDTree(centres).query_pairs(reach, output_type="ndarray")
+    if len(near) == 0:
+        return []
+    # Footprints about the flight's middle: UTM northings of millions keep their centimetres in float64.
+    origin = centres.mean(axis=0)
+    plain = shapely.polygons(np.stack([footprint(p, width, height) for p in poses]) - origin)
+    grown = shapely.polygons(np.stack([footprint(p, width, height, margin_m) for p in poses]) - origin)
+    first, second = near[:, 0], near[:, 1]
+    touching = shapely.intersects(grown[first], grown[second])
+    first, second = first[touching], second[touching]
+    if len(first) == 0:
+        return []
+    # Only footprints whose circumcircles meet can share ground: the costly intersections for those alone.
+    radius = 0.5 * math.hypot(width, height) * np.array([p.gsd_m for p in poses])
+    close = np.hypot(*(centres[second] - centres[first]).T) < radius[first] + radius[second]
+    shared = np.zeros(len(first))
+    shared[close] = shapely.area(shapely.intersection(plain[first[close]], plain[second[close]]))
+    # Each pair seen from both of its frames: `frame` picks, among its candidates `other`, one per sector.
+    frame, other = np.concatenate([first, second]), np.concatenate([second, first])
+    shared = np.concatenate([shared, shared])
+    de, dn = (centres[other] - centres[frame]).T
+    psi = np.radians([p.yaw_deg for p in poses])[frame]
+    ahead = de * np.sin(psi) + dn * np.cos(psi)
+    right = de * np.cos(psi) - dn * np.sin(psi)
+    sector = np.where(np.abs(ahead) >= np.abs(right), np.where(ahead >= 0, 0, 1), np.where(right >= 0, 2, 3))
     frame_area = width * height * np.array([p.gsd_m for p in poses]) ** 2
-    pairs: set[tuple[int, int]] = set()
-    for i, neighbours in enumerate(tree.query_ball_point(centres, reach)):
-        best: dict[int, tuple[float, int]] = {}
-        psi = math.radians(poses[i].yaw_deg)
-        for j in neighbours:
-            if j == i or _overlap_area(grown[i], grown[j]) <= 0.0:
-                continue
-            de, dn = centres[j] - centres[i]
-            ahead = de * math.sin(psi) + dn * math.cos(psi)
-            right = de * math.cos(psi) - dn * math.sin(psi)
-            sector = (0 if ahead >= 0 else 1) if abs(ahead) >= abs(right) else (2 if right >= 0 else 3)
-            score = _overlap_area(plain[i], plain[j]) / frame_area[i] - 1e-3 * math.hypot(de, dn)
-            if sector not in best or score > best[sector][0]:
-                best[sector] = (score, j)
-        pairs.update((min(i, j), max(i, j)) for _, j in best.values())
-    return sorted(pairs)
+    score = shared / frame_area[frame] - 1e-3 * np.hypot(de, dn)
+    group = 4 * frame + sector
+    order = np.lexsort((-score, group))  # by group, best score first
+    best = order[np.r_[True, group[order][1:] != group[order][:-1]]]
+    chosen = np.stack([np.minimum(frame[best], other[best]), np.maximum(frame[best], other[best])], axis=1)
+    return sorted({(int(i), int(j)) for i, j in chosen})
 
 
 # -- features and matches --------------------------------------------------------------------------------
@@ -159,8 +173,19 @@ def orb_detector(config: RegistrationConfig):
     return cv2.ORB_create(config.max_features, nlevels=1, edgeThreshold=15, patchSize=15, fastThreshold=10)
 
 
+def read_grey(path: Path | None) -> np.ndarray | None:
+    """A frame as the grey image its features need (decoded straight to grey: no RGB copy, no conversion),
+    or None when its file is missing or unreadable."""
+    import cv2
+
+    if path is None or not path.is_file():
+        return None
+    return cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+
+
 def detect_features(image: np.ndarray, config: RegistrationConfig, detector=None) -> Features:
-    """ORB keypoints and descriptors of an RGB frame, away from its black (no data) border."""
+    """ORB keypoints and descriptors of a grey or RGB frame, away from its black (no data) border, the
+    strongest first (the quick first match of a pair takes the strongest few)."""
     import cv2
 
     gray = cv2.cvtColor(image, cv2.COLOR_RGB2GRAY) if image.ndim == 3 else image
@@ -170,10 +195,11 @@ def detect_features(image: np.ndarray, config: RegistrationConfig, detector=None
     mask = cv2.erode((gray > 0).astype(np.uint8) * 255, np.ones((5, 5), np.uint8))
     detector = detector or orb_detector(config)
     keypoints, descriptors = detector.detectAndCompute(gray, mask)
+    strongest = np.argsort([-k.response for k in keypoints], kind="stable")
     # A reduced pixel centre (u, v) is the full-resolution point ((u + 0.5) / scale - 0.5, ...).
-    points = np.array([k.pt for k in keypoints], dtype=np.float32).reshape(-1, 2)
+    points = np.array([k.pt for k in keypoints], dtype=np.float32).reshape(-1, 2)[strongest]
     points = (points + 0.5) / np.float32(scale) - 0.5
-    return Features(points=points, descriptors=descriptors)
+    return Features(points=points, descriptors=None if descriptors is None else descriptors[strongest])
 
 
 def _relative(pose_i: FramePose, pose_j: FramePose, width: int, height: int) -> np.ndarray:
@@ -181,39 +207,38 @@ def _relative(pose_i: FramePose, pose_j: FramePose, width: int, height: int) -> 
     return np.linalg.inv(frame_to_ground(pose_j, width, height)) @ frame_to_ground(pose_i, width, height)
 
 
-def match_pair(
-    i: int,
-    j: int,
-    fi: Features,
-    fj: Features,
-    pose_i: FramePose,
-    pose_j: FramePose,
-    width: int,
-    height: int,
-    config: RegistrationConfig,
-    matcher=None,
-) -> PairMatch | None:
-    """Match two frames and verify the matches with a RANSAC similarity; None when too few agree or the
-    similarity contradicts the geotags by more than their error allows."""
+def _ratio_matches(
+    fi: Features, fj: Features, use_i: np.ndarray, use_j: np.ndarray, ratio: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Lowe's ratio test between the features `use_i` of frame i and `use_j` of frame j: matched points.
+    cv2.batchDistance gives the two nearest as arrays (knnMatch's DMatch objects cost as much again)."""
     import cv2
 
-    if (
-        fi.descriptors is None
-        or fj.descriptors is None
-        or min(len(fi.points), len(fj.points)) < config.min_inliers
-    ):
-        return None
-    matcher = matcher or cv2.BFMatcher(cv2.NORM_HAMMING)
-    knn = matcher.knnMatch(fi.descriptors, fj.descriptors, k=2)
-    good = [m[0] for m in knn if len(m) == 2 and m[0].distance < config.ratio * m[1].distance]
-    if len(good) < config.min_inliers:
-        return None
-    a = fi.points[[m.queryIdx for m in good]]
-    b = fj.points[[m.trainIdx for m in good]]
+    distance, nearest = cv2.batchDistance(
+        fi.descriptors[use_i], fj.descriptors[use_j], cv2.CV_32S, normType=cv2.NORM_HAMMING, K=2
+    )
+    good = np.flatnonzero(distance[:, 0] < ratio * distance[:, 1])
+    return fi.points[use_i[good]], fj.points[use_j[nearest[good, 0]]]
+
+
+def _strongest_in_overlap(points: np.ndarray, to_other: np.ndarray, width: int, height: int, count: int):
+    """Indices of the `count` strongest features (points come strongest first) that the geotags put inside
+    the other frame: the few worth a first match."""
+    landed = points @ to_other[:2, :2].T + to_other[:2, 2]
+    inside = np.all((landed >= -0.5) & (landed <= np.array([width, height]) - 0.5), axis=1)
+    return np.flatnonzero(inside)[:count]
+
+
+def _verified_similarity(
+    a: np.ndarray, b: np.ndarray, predicted: np.ndarray, near_px: float, config: RegistrationConfig
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """The RANSAC similarity taking matched points a (frame i) to b (frame j) and its inlier points in i, or
+    None when too few agree or it contradicts the geotags (`predicted`, i -> j) by more than they allow."""
+    import cv2
+
     # Keep matches the geotags allow: where the geotags put a's point in frame j, within the margin.
-    predicted = _relative(pose_i, pose_j, width, height)
     expected = a @ predicted[:2, :2].T + predicted[:2, 2]
-    near = np.linalg.norm(expected - b, axis=1) <= config.margin_m() / pose_j.gsd_m + 2 * config.ransac_px
+    near = np.linalg.norm(expected - b, axis=1) <= near_px
     a, b = a[near], b[near]
     if len(a) < config.min_inliers:
         return None
@@ -234,12 +259,88 @@ def match_pair(
     scale = math.hypot(affine[0, 0], affine[1, 0]) / math.hypot(predicted[0, 0], predicted[1, 0])
     if abs(turn) > config.max_turn_deg or abs(scale - 1.0) > config.max_scale_change:
         return None
-    kept = a[inliers.ravel() > 0]
+    return affine, a[inliers.ravel() > 0]
+
+
+def guided_matches(
+    fi: Features, fj: Features, affine: np.ndarray, config: RegistrationConfig
+) -> tuple[np.ndarray, np.ndarray]:
+    """Every feature of i matched to the most similar feature of j within `ransac_px` of where `affine`
+    puts it (Hamming distance at most `guided_max_hamming`, each feature of j used once): the geometry
+    found, the descriptors only have to tell a few neighbours apart, so no all-pairs matching is needed."""
+    from scipy.spatial import cKDTree
+
+    projected = fi.points @ affine[:, :2].T + affine[:, 2]
+    distance, nearest = cKDTree(fj.points).query(
+        projected, k=config.guided_candidates, distance_upper_bound=config.ransac_px
+    )
+    rows, slots = np.nonzero(np.isfinite(distance.reshape(len(projected), -1)))
+    cols = nearest.reshape(len(projected), -1)[rows, slots]
+    hamming = _POPCOUNT[fi.descriptors[rows] ^ fj.descriptors[cols]].sum(axis=1, dtype=np.int32)
+    keep = hamming <= config.guided_max_hamming
+    rows, cols, hamming = rows[keep], cols[keep], hamming[keep]
+    best = _best_of_each(rows, hamming)  # each feature of i: its most similar candidate
+    rows, cols, hamming = rows[best], cols[best], hamming[best]
+    best = _best_of_each(cols, hamming)  # and each feature of j taken by one feature of i only
+    return fi.points[rows[best]], fj.points[cols[best]]
+
+
+def _best_of_each(owner: np.ndarray, cost: np.ndarray) -> np.ndarray:
+    """Indices of the lowest-cost entry of each distinct owner."""
+    order = np.lexsort((cost, owner))
+    return order[np.r_[True, owner[order][1:] != owner[order][:-1]]] if len(order) else order
+
+
+def match_pair(
+    i: int,
+    j: int,
+    fi: Features,
+    fj: Features,
+    pose_i: FramePose,
+    pose_j: FramePose,
+    width: int,
+    height: int,
+    config: RegistrationConfig,
+) -> PairMatch | None:
+    """Match two frames and verify the matches with a RANSAC similarity; None when too few agree or the
+    similarity contradicts the geotags by more than their error allows.
+
+    Coarse to fine: the `coarse_features` strongest features of i that the geotags put inside frame j,
+    ratio-tested against all of j's, find the similarity (all of i's when those give too little: a small
+    overlap), then guided matching of all features and a second RANSAC fit it. Brute-force matching costs
+    the product of the two counts, so the first step costs 150 / 500 (the defaults) of matching all; the fit uses more
+    matches than the ratio test keeps. (The strongest few of both frames would be cheaper still, but the
+    ranking by ORB's response differs between frames: a fifth of the pairs found too few common ones.)"""
+    if (
+        fi.descriptors is None
+        or fj.descriptors is None
+        or min(len(fi.points), len(fj.points)) < config.min_inliers
+    ):
+        return None
+    predicted = _relative(pose_i, pose_j, width, height)
+    near_px = config.margin_m() / pose_j.gsd_m + 2 * config.ransac_px
+    every_i, every_j = np.arange(len(fi.points)), np.arange(len(fj.points))
+    coarse_i = _strongest_in_overlap(fi.points, predicted, width, height, config.coarse_features)
+    attempts = [use for use in (coarse_i, every_i) if len(use) >= config.min_inliers]
+    if len(coarse_i) == len(every_i):
+        attempts = attempts[:1]  # the coarse set is all of them: no second attempt
+    found = None
+    for use_i in attempts:
+        a, b = _ratio_matches(fi, fj, use_i, every_j, config.ratio)
+        if len(a) >= config.min_inliers:
+            found = _verified_similarity(a, b, predicted, near_px, config)
+        if found is not None:
+            break
+    if found is None:
+        return None
+    a, b = guided_matches(fi, fj, found[0], config)
+    fitted = _verified_similarity(a, b, predicted, near_px, config)
+    affine, kept = fitted if fitted is not None else found
     # Four points spanning the inliers carry the whole similarity into the solve.
     lo, hi = kept.min(axis=0), kept.max(axis=0)
     points_i = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
     points_j = points_i @ affine[:, :2].T + affine[:, 2]
-    return PairMatch(i=i, j=j, points_i=points_i, points_j=points_j, inliers=int(inliers.sum()))
+    return PairMatch(i=i, j=j, points_i=points_i, points_j=points_j, inliers=len(kept))
 
 
 # -- the global solve ------------------------------------------------------------------------------------
@@ -346,7 +447,6 @@ def register_frames(
     progress: ProgressCallback = no_progress,
 ) -> Registration:
     """Register frames given their geotag poses and a loader of their images (None: unreadable)."""
-    import cv2
 
     poses = list(poses)
     margin = config.margin_m()
@@ -368,14 +468,11 @@ def register_frames(
             features[index] = detect_features(image, config, detector)
         progress("features", done, len(needed))
     t1 = time.perf_counter()
-    matcher = cv2.BFMatcher(cv2.NORM_HAMMING)
     matches: list[PairMatch] = []
     progress("matching", 0, len(pairs))
     for done, (i, j) in enumerate(pairs, start=1):
         if i in features and j in features:
-            match = match_pair(
-                i, j, features[i], features[j], poses[i], poses[j], width, height, config, matcher
-            )
+            match = match_pair(i, j, features[i], features[j], poses[i], poses[j], width, height, config)
             if match is not None:
                 matches.append(match)
         progress("matching", done, len(pairs))

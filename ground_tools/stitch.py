@@ -195,11 +195,11 @@ def _register(
     gnss_sigma_m: float,
     progress: ProgressCallback,
 ) -> Registration:
-    from ground_tools.register import RegistrationConfig, register_frames
+    from ground_tools.register import RegistrationConfig, read_grey, register_frames
 
     registration = register_frames(
         [pose for _, pose in usable],
-        lambda k: flight.load_image(usable[k][0]),
+        lambda k: read_grey(flight.image_path(usable[k][0])),  # features need grey only
         camera.width_px,
         camera.height_px,
         RegistrationConfig(gnss_sigma_m=gnss_sigma_m),

@@ -14,10 +14,23 @@ cd "$(dirname "$0")/.."
 
 tag=${1:-overfomo-companion}
 cache=${OVERFOMO_BASE_CACHE:-/var/cache/overfomo}
-base_tag=localhost/overfomo-base:bookworm-python3
-# Names what goes into the base: a change here makes a new root file system instead of reusing the old one.
-base_packages=python3,python3-pip,python-is-python3,ca-certificates
-base_rootfs=$cache/bookworm-python3-$(echo "$base_packages" | md5sum | cut -c1-8).tar
+# What goes into the base, and how: a change to either makes a new root file system (and base image) instead of
+# reusing the old one. No pip: the Dockerfile's install stage adds it where it needs it, and the runtime keeps
+# none. The merged-/usr hook gives usr-is-merged, not usrmerge (which pulls in the whole of perl, 50 MB), and
+# dpkg leaves out manuals, translations and documentation (copyright files excepted) in this and later installs.
+base_packages=python3,python-is-python3,ca-certificates
+base_options=(
+    --variant=apt --include="$base_packages" --hook-dir=/usr/share/mmdebstrap/hooks/merged-usr
+    --dpkgopt='path-exclude=/usr/share/man/*' --dpkgopt='path-exclude=/usr/share/info/*'
+    --dpkgopt='path-exclude=/usr/share/locale/*' --dpkgopt='path-include=/usr/share/locale/locale.alias'
+    --dpkgopt='path-exclude=/usr/share/doc/*' --dpkgopt='path-include=/usr/share/doc/*/copyright'
+    # PEP 668's marker goes: pip installs into the image's system Python, as in python:3.11-slim.
+    --customize-hook='rm -f "$1"/usr/lib/python3*/EXTERNALLY-MANAGED'
+    --customize-hook='rm -rf "$1"/var/lib/apt/lists/* "$1"/var/cache/apt/*.bin'
+)
+base_recipe=$(echo "${base_options[*]}" | md5sum | cut -c1-8)
+base_rootfs=$cache/bookworm-python3-$base_recipe.tar
+base_tag=localhost/overfomo-base:bookworm-python3-$base_recipe
 
 die() { echo "build_onboard_image: error: $*" >&2; exit 2; }
 
@@ -43,11 +56,8 @@ if ! buildah inspect --type image "$base_tag" >/dev/null 2>&1; then
         command -v mmdebstrap >/dev/null || die "the base image needs mmdebstrap: apt-get install mmdebstrap"
         mkdir -p "$cache"
         echo "build_onboard_image: making the Debian bookworm base in $base_rootfs" >&2
-        # PEP 668's marker goes: pip installs into the image's system Python, as in python:3.11-slim.
-        mmdebstrap --variant=apt --include="$base_packages" \
-            --customize-hook='rm -f "$1"/usr/lib/python3*/EXTERNALLY-MANAGED' \
-            --customize-hook='rm -rf "$1"/var/lib/apt/lists/* "$1"/var/cache/apt/*.bin' \
-            bookworm "${base_rootfs%.tar}.part.tar" http://deb.debian.org/debian
+        [[ -d /usr/share/mmdebstrap/hooks/merged-usr ]] || die "mmdebstrap has no merged-usr hook: install mmdebstrap >= 1.0"
+        mmdebstrap "${base_options[@]}" bookworm "${base_rootfs%.tar}.part.tar" http://deb.debian.org/debian
         mv "${base_rootfs%.tar}.part.tar" "$base_rootfs"
     fi
     container=$(buildah from scratch)

@@ -7,7 +7,8 @@
 
 or `bridge.run()` to block (the `overfomo sitl` command). The simulation advances in fixed steps of
 simulated time (`vehicle.step_s`); the clock decides when (see clock.py). Frames are taken at whole
-multiples of the frame interval of simulated time while the vehicle is airborne (above 0.5 m).
+multiples of the frame interval of simulated time while the vehicle is airborne (above 0.5 m). In lockstep
+those instants are sync instants: time goes from one to the next in one go and clients see only their states.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from mission.frame_stream import DEFAULT_CAMERA_URL, encode_frame
 from sitl_bridge.camera import CameraEmulator, CameraPose, frame_blur_px, frame_gsd_m
 from sitl_bridge.camera_stream import CameraStreamServer
 from sitl_bridge.clock import DEFAULT_LOCKSTEP_SPEEDUP, ClockMode, SimClock
+from sitl_bridge.events import Text
 from sitl_bridge.faults import Fault
 from sitl_bridge.links import load_signing_key, parse_link_url
 from sitl_bridge.params import ParamError, ParamStore
@@ -145,6 +147,7 @@ class Bridge:
         self._error: BaseException | None = None
         self._took_off = False
         self._frame_seq = 0
+        self._texts: list[Text] = []  # lockstep: STATUSTEXTs for the next sync instant
         self._next_frame_t = config.camera.frame_interval_s
 
     # -- addresses (valid once ready) ------------------------------------------------------------------
@@ -256,40 +259,84 @@ class Bridge:
     async def _simulate(self) -> None:
         vehicle, clock = self.vehicle, self.clock
         step = self.config.step_s
+        lockstep = clock.mode == ClockMode.LOCKSTEP
         clock.start(time.monotonic(), vehicle.t)
         while True:
             if self._holding_on_ground():
-                clock.pause()
-                events = vehicle.take_events()  # what the commands said meanwhile ("Armed", a mode change)
-                if events:
-                    self.protocol.announce(events)
+                if not clock.paused:  # the hold's instant is a sync instant: clients see it from now on
+                    clock.pause()
+                    self._announce(vehicle.take_events())
+                    self._sync()
+                self._announce(vehicle.take_events())  # what the commands said meanwhile ("Armed", a mode)
+                self._sync_texts()
             elif clock.paused:
+                if lockstep:  # the hold's end, too: clients see the state a command left before time runs
+                    self._sync()
                 clock.resume(time.monotonic(), vehicle.t)
             due = clock.due(time.monotonic(), vehicle.t)
-            while vehicle.t + step / 2 <= due and not self._holding_on_ground():
-                vehicle.advance()
-                events = vehicle.take_events()
-                if events:
-                    self.protocol.announce(events)
-                if self._check_finished():
-                    return
-                waiting = self._maybe_take_frame()
-                if waiting is not None:
-                    receivers, seq = waiting
-                    clock.pause()
-                    self.protocol.send_state_now()
-                    acked = await self.camera_server.wait_for_acks(
-                        receivers, seq, self.config.lockstep_timeout_s
-                    )
-                    if not acked:
-                        log.warning(
-                            "lockstep: frame %d not acknowledged within %.0f s; going on",
-                            seq,
-                            self.config.lockstep_timeout_s,
-                        )
-                    clock.resume(time.monotonic(), vehicle.t)
-                    break
+            if lockstep:
+                if due + step / 2 >= self._next_frame_t and not self._holding_on_ground():
+                    if await self._run_to_sync_instant():
+                        return
+            else:
+                while vehicle.t + step / 2 <= due:
+                    vehicle.advance()
+                    self._announce(vehicle.take_events())
+                    if self._check_finished():
+                        return
+                    self._maybe_take_frame()
             await asyncio.sleep(TICK_S)
+
+    async def _run_to_sync_instant(self) -> bool:
+        """Lockstep: simulate up to the next frame instant in one go, without yielding, then send the state
+        burst and wait for the frame's acks (a frame instant on the ground has no frame, and waits for
+        none). Telemetry goes out only between such instants, so a client only ever sees the state of one,
+        and the time of everything it hears is a frame instant. True when the flight is over."""
+        vehicle = self.vehicle
+        while True:
+            vehicle.advance()
+            self._announce(vehicle.take_events())
+            if self._check_finished():
+                self._sync()
+                return True
+            at_sync = vehicle.t + 1e-9 >= self._next_frame_t
+            waiting = self._maybe_take_frame()
+            if at_sync:
+                break
+            if self._holding_on_ground():
+                return False  # the hold's instant is the sync instant (see _simulate)
+        self._sync()
+        if waiting is not None:
+            receivers, seq = waiting
+            self.clock.pause()
+            acked = await self.camera_server.wait_for_acks(receivers, seq, self.config.lockstep_timeout_s)
+            if not acked:
+                log.warning(
+                    "lockstep: frame %d not acknowledged within %.0f s; going on",
+                    seq,
+                    self.config.lockstep_timeout_s,
+                )
+            self.clock.resume(time.monotonic(), vehicle.t)
+        return False
+
+    def _announce(self, events) -> None:
+        """Tell the clients what the vehicle reported. In lockstep its STATUSTEXTs wait for the next sync
+        instant's burst (`_sync`): a client then hears each with the pose of the instant that reports it."""
+        if self.clock.mode == ClockMode.LOCKSTEP:
+            self._texts += [event for event in events if isinstance(event, Text)]
+            events = [event for event in events if not isinstance(event, Text)]
+        if events:
+            self.protocol.announce(events)
+
+    def _sync(self) -> None:
+        """A lockstep sync instant: the state burst (GLOBAL_POSITION_INT last), then the STATUSTEXTs held."""
+        self.protocol.send_state_now()
+        self._sync_texts()
+
+    def _sync_texts(self) -> None:
+        texts, self._texts = self._texts, []
+        if texts:
+            self.protocol.announce(texts)
 
     def _holding_on_ground(self) -> bool:
         """Lockstep: simulated time stands still while the vehicle waits on the ground for a command, so that a

@@ -381,6 +381,18 @@ def test_geotags_are_within_10_cm_of_the_true_pose(overfomo_flight):
     assert max(errors) < 0.1, f"worst geotag error {max(errors):.3f} m"
 
 
+def test_lockstep_frames_never_wait_out_the_geotag_wait(overfomo_flight):
+    """The bridge sends each frame instant's pose with the frame, stamped in whole milliseconds: no frame
+    waits GEOTAG_WAIT_S for a later sample (which, in lockstep, never comes before the frame's ack). When
+    the truncated stamp was taken for an earlier instant, every other frame did: 90 s of each demo flight."""
+    from companion.pipeline import GEOTAG_WAIT_S
+
+    _, log, _ = overfomo_flight
+    waits = [f["geotag_wait_ms"] for f in log.frames if f["t"] is not None]
+    assert len(waits) == len(log.frames) > 20
+    assert max(waits) < 500 * GEOTAG_WAIT_S, f"a frame waited {max(waits):.0f} ms for its geotag"
+
+
 def test_commanded_speeds_are_the_g_law_of_the_logged_metrics(overfomo_flight):
     _, log, _ = overfomo_flight
     law = OverFomoLaw(NOMINAL, 1.0)

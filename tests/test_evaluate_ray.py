@@ -24,11 +24,8 @@ ray = pytest.importorskip(
 # The columns of results.csv that hold wall-clock measurements, which no two runs share: none. Lockstep
 # flights run on simulated time, so flight_time_s and every speed are simulated values.
 WALL_CLOCK_COLUMNS: set[str] = set()
-# Until lockstep flights repeat exactly (the fidelity issue), rows that differ in simulated values make this
-# test xfail, naming every column and both values: seen here, STC-PA 4 m/s flight_time_s 18.399 vs 18.579
-# (event stamps: the return mode noticed 0.18 s of simulated time later) in one trial; overfomo-paper 4 m/s
-# with the same commanded speeds but coverage 0.913 vs 0.946, iou_crop 0.288 vs 0.279, mean_speed_mps
-# 1.730 vs 1.713, flight_time_s 18.999 vs 19.279 in another. Everything else in the test is strict.
+# Lockstep flights repeat exactly (docs/sitl_bridge.md, "Reproducible flights"): every other column of the
+# sequential run and the Ray run must be equal, flight_time_s, coverage, IoU and speeds included.
 
 
 @pytest.fixture(scope="module")
@@ -106,8 +103,7 @@ def test_a_sweep_on_ray_gives_the_sequential_results_and_resumes(tmp_path, tiny_
         for column in want
         if column not in WALL_CLOCK_COLUMNS and want[column] != row[column]
     }
-    if differences:
-        pytest.xfail(f"lockstep not yet reproducible; (method, column): (sequential, ray) {differences}")
+    assert differences == {}, f"lockstep flights differ; (method, column): (sequential, ray) {differences}"
 
 
 def flaky_fly(spec, ctx):

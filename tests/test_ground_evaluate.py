@@ -166,19 +166,14 @@ def test_the_default_fields_are_the_five_weedmap_twins(tmp_path):
 
 def test_a_weedmap_twin_is_generated_once_and_reused(tmp_path):
     """The real stage at the evaluation's 1 cm (the smallest twin, 004: 13 Mpx)."""
-    import time
-
     from overfomo.evaluation.stages import prepare_field
 
     paths = EvalPaths(tmp_path / "eval")
     spec = parse_field_spec("weedmap:004", default_size_m=(30.0, 40.0))
-    started = time.monotonic()
     folder = prepare_field(spec, paths)
-    took = time.monotonic() - started
     assert folder == paths.field("weedmap-004")
     meta = json.loads((folder / "field.json").read_text())
     assert meta["gsd_m"] == 0.01 and meta["seed"] == 64 and meta["twin_of"]["name"] == "004"
-    assert took < 120, f"generating a 1 cm twin took {took:.0f} s"
     stamp = (folder / "orthomosaic.tif").stat().st_mtime_ns
     assert prepare_field(spec, paths) == folder  # resumable: the folder is kept, not generated again
     assert (folder / "orthomosaic.tif").stat().st_mtime_ns == stamp

@@ -1,5 +1,6 @@
 """Frame registration: the solve on known poses, a simulated flight with GNSS error, a featureless frame, a
-flight whose frames do not overlap, exact geotags, and the CLI's bad input."""
+flight whose frames do not overlap, exact geotags, the matching's coarse-to-fine shortcut against matching
+all features, and the CLI's bad input."""
 
 import shutil
 from dataclasses import replace
@@ -15,9 +16,12 @@ from ground_tools.register import (
     PairMatch,
     RegistrationConfig,
     candidate_pairs,
+    detect_features,
     footprint,
+    match_pair,
     placement_errors_px,
     pose_error_px,
+    read_grey,
     register_frames,
     solve_poses,
 )
@@ -208,3 +212,61 @@ def test_register_frames_without_images_keeps_every_geotag():
     poses = [FramePose(east=100.0, north=2.0 * k, yaw_deg=0.0, gsd_m=CAMERA.gsd_m) for k in range(3)]
     reg = register_frames(poses, lambda k: None, W, H, RegistrationConfig())
     assert reg.poses == poses and reg.fallback == [0, 1, 2] and reg.skipped is not None
+
+
+def _grid_poses(east0: float, north0: float) -> list[FramePose]:
+    return [
+        FramePose(
+            east=east0 + 2.67 * lane, north=north0 + 2.0 * k, yaw_deg=180.0 * (lane % 2), gsd_m=CAMERA.gsd_m
+        )
+        for lane in range(4)
+        for k in range(6)
+    ]
+
+
+def test_candidate_pairs_do_not_depend_on_where_on_the_globe_the_flight_is():
+    # The same flight at small coordinates and at UTM's (northings of millions, where float32 keeps only
+    # half metres): the same pairs.
+    rng = np.random.default_rng(1)
+    jitter = rng.normal(0.0, 0.3, (24, 2))
+    near_origin = [
+        replace(p, east=p.east + de, north=p.north + dn)
+        for p, (de, dn) in zip(_grid_poses(10.0, 20.0), jitter, strict=True)
+    ]
+    in_utm = [replace(p, east=p.east + 499_990.0, north=p.north + 5_599_980.0) for p in near_origin]
+    margin = RegistrationConfig(gnss_sigma_m=1.5).margin_m()
+    pairs = candidate_pairs(near_origin, W, H, margin_m=margin)
+    assert len(pairs) >= 24
+    assert candidate_pairs(in_utm, W, H, margin_m=margin) == pairs
+
+
+def test_coarse_to_fine_matching_recovers_a_known_offset_as_well_as_matching_all_features(exact_log):
+    # Each overlapping pair of the flight, frame j's geotag moved 1.5 m east: the match must find where
+    # frame i's points truly lie in frame j (from the exact poses), whether the similarity came from the
+    # quick first match of a few features (the default), from all features at once, or from the fallback
+    # to all features when the first match finds too little.
+    flight = read_flight_log(exact_log)
+    placed = stitch_log(exact_log, register=False).placements
+    truth = [pose for _, pose in placed]
+    assert read_grey(flight.image_path(placed[0][0])).ndim == 2
+    assert read_grey(exact_log / "frames" / "missing.png") is None and read_grey(None) is None
+    default = RegistrationConfig(gnss_sigma_m=1.5)
+    pairs = candidate_pairs(truth, W, H, margin_m=default.margin_m())
+    features = [detect_features(read_grey(flight.image_path(record)), default) for record, _ in placed]
+
+    def errors_px(config: RegistrationConfig) -> np.ndarray:
+        worst = []
+        for i, j in pairs:
+            moved = replace(truth[j], east=truth[j].east + 1.5)
+            match = match_pair(i, j, features[i], features[j], truth[i], moved, W, H, config)
+            assert match is not None and match.inliers >= 3 * config.min_inliers, (i, j)
+            rel = np.linalg.inv(frame_to_ground(truth[j], W, H)) @ frame_to_ground(truth[i], W, H)
+            worst.append(np.abs(match.points_i @ rel[:2, :2].T + rel[:2, 2] - match.points_j).max())
+        return np.array(worst)
+
+    quick = errors_px(default)
+    every = errors_px(replace(default, coarse_features=default.max_features))
+    fallback = errors_px(replace(default, coarse_features=5))  # 5 features cannot give 15 inliers
+    for errors in (quick, every, fallback):
+        assert np.median(errors) <= 0.3 and errors.max() <= 1.0
+    assert np.median(quick) <= np.median(every) + 0.05

@@ -1,6 +1,7 @@
 """Lockstep flights are reproducible: the same field, mission, law, model and seed, flown twice against the real
 SITL bridge in lockstep by the real companion, give the same frames: capture times, geotags, cr, cl, G and
-commanded speeds, and the same images, whatever the wall clock did. The second flight's inference is made
+commanded speeds, and the same images, whatever the wall clock did, and the same events at the same vehicle times, hence the same flight time. The
+second flight's inference is made
 slower than the inference budget on some frames (as on a loaded host, or with `--jobs 2`): in lockstep the
 simulator waits for it, so nothing may change but the wall-clock timings the log keeps beside the results.
 And the part of it that needs no flight: the bridge holds simulated time while the vehicle waits on the
@@ -11,6 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import re
 import time
 
 import pytest
@@ -19,10 +21,13 @@ from test_companion_flight import FIELD_SEED, FIELD_SIZE, run_flight
 
 from companion.app import EXIT_OK
 from companion.control import SafetyLimits
+from ground_tools.scoring import flight_summary
 from ground_tools.training.export import write_excess_green_model
 
 # What the wall clock decides: how long things took here. Everything else in a frame record must repeat.
 WALL_CLOCK_KEYS = frozenset({"infer_ms", "ack_ms", "latency_ms", "command_latency_ms", "geotag_wait_ms"})
+# Notes whose words say which of two simultaneous changes the companion heard first (see the events' check).
+ORDER_WORDED_KINDS = frozenset({"mode", "mission_finished"})
 OVERRUN_S = SafetyLimits(nominal=3.0, q=1.0).inference_budget_s + 0.3
 
 
@@ -113,3 +118,31 @@ def test_the_same_lockstep_flight_flown_twice_gives_the_same_frames(tmp_path):
         for key in sorted(set(a) - WALL_CLOCK_KEYS):
             assert a[key] == b[key], f"frame {a['seq']}: {key} {a[key]!r} != {b[key]!r}"
         assert image_digest(log_a, a) == image_digest(log_b, b), f"frame {a['seq']}: the images differ"
+
+    # The events: the same ones, stamped at the same vehicle instants (the bridge lets clients see only sync
+    # instants' states), so the survey's window and flight time are the same too. What stays open, and why
+    # (docs/sitl_bridge.md, "Reproducible flights"): events of one instant that reach the companion through
+    # different MAVSDK streams (a STATUSTEXT, the mode from HEARTBEAT, the progress from MISSION_CURRENT)
+    # have no order among themselves, so each instant is compared as a set; and where the mission's return
+    # leg begins, the wording of the mode and mission_finished notes says which of the two it heard first,
+    # so for those two kinds the kind, stamp and fields are compared, not the words.
+    assert event_instants(log_a) == event_instants(log_b)
+    stamps = [e["t"] for e in log_a.events if e["t"] is not None]
+    assert stamps == sorted(stamps)  # never back in time
+    assert {"mission_start", "mission_finished", "end"} <= {e["kind"] for e in log_a.events}
+    assert flight_summary(log_a)["flight_time_s"] == flight_summary(log_b)["flight_time_s"] > 10
+
+
+def event_instants(log) -> list[tuple]:
+    """Each vehicle instant with the events stamped at it, as a sorted tuple of (kind, message, extra); the
+    wall-clock parts (t_wall, an ack's milliseconds in a message), the log's own folder and the words of
+    ORDER_WORDED_KINDS left out."""
+    by_t: dict[float, list] = {}
+    for event in log.events:
+        message = re.sub(r"acknowledged in [0-9.]+ ms", "acknowledged", event["message"])
+        message = re.sub(r"; log \S+$", "; log", message)
+        if event["kind"] in ORDER_WORDED_KINDS:
+            message = ""
+        extra = sorted((k, repr(v)) for k, v in event.items() if k not in ("t", "t_wall", "message"))
+        by_t.setdefault(event["t"], []).append((event["kind"], message, tuple(extra)))
+    return [(t, tuple(sorted(events))) for t, events in by_t.items()]

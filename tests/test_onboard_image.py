@@ -124,6 +124,37 @@ def test_the_image_has_the_onboard_install_only(container):
     assert run_in(container, "overfomo-fly", "--help").returncode == 0
 
 
+# What deploy/trim-onboard-lib.sh leaves must still run: every backend on the shipped model, OpenVINO's CPU
+# plugin (the only one kept), and pymavlink's default dialect, which the signing router's mavutil loads.
+BACKENDS_IN_THE_IMAGE = """
+import json
+import numpy as np
+import openvino
+from pymavlink import mavutil
+from companion.model_info import DEFAULT_MODEL
+from companion.perception import Segmenter
+
+link = mavutil.mavlink_connection("udpin:127.0.0.1:0")
+link.close()
+frame = np.random.default_rng(0).integers(0, 256, (240, 320, 3), dtype=np.uint8)
+metrics = {b: Segmenter.load(DEFAULT_MODEL, b).metrics(frame) for b in ("onnxruntime", "openvino", "openvino-int8")}
+print(json.dumps({"devices": openvino.Core().available_devices, "dialect": mavutil.current_dialect, **metrics}))
+"""
+
+
+@pytest.mark.slow
+def test_every_backend_runs_the_shipped_model_in_the_trimmed_image(container):
+    result = run_in(container, "python", "-c", BACKENDS_IN_THE_IMAGE, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    found = json.loads(result.stdout.strip().splitlines()[-1])
+    assert found["devices"] == ["CPU"] and found["dialect"] == "all", found
+    reference = found["onnxruntime"]
+    assert all(0.0 <= value <= 1.0 for value in reference), reference
+    # bf16 (on AMX) or fp32 agrees with ONNX Runtime closely; int8 within what quantization costs.
+    assert found["openvino"] == pytest.approx(reference, abs=0.02), found
+    assert found["openvino-int8"] == pytest.approx(reference, abs=0.1), found
+
+
 @pytest.mark.parametrize(
     "args, mounted, message",
     [

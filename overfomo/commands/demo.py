@@ -36,7 +36,7 @@ def register(subparsers) -> None:
         "--size",
         default="30x40",
         metavar="WxH",
-        help="field size in metres (default 30x40: both flights in under 10 minutes on 2 cores)",
+        help="field size in metres (default 30x40: about 155 frames a flight; 40x60 has twice as many)",
     )
     p.add_argument("--speed", type=float, default=3.0, metavar="M/S", help="nominal speed (default 3)")
     p.add_argument(

@@ -21,6 +21,12 @@ When the ground station owns the mission (uploaded from QGroundControl or MAVPro
 flies the one the vehicle holds and only adapts the speed. --signing-key FILE signs the link (MAVLink 2)
 through a signing router in front of MAVSDK, which cannot sign.
 
+Guards for real vehicles: AUTO.MISSION without progress for --stall-timeout seconds, or the autopilot
+rejecting the mission ("No valid mission", "Mission rejected"), stops the adaptation and acts per
+--on-stall; a mission without RTL / LAND ends per --on-end (--auto-start); the battery left, less
+--battery-reserve, must carry the rest of the path and the way home (else a higher speed floor, or RTL);
+in an autopilot failsafe (MAV_STATE_CRITICAL, "Failsafe activated") the companion commands nothing.
+
 With the simulator, these two find each other with no other flag:
   overfomo sitl --field F --lockstep
   overfomo fly --field F --auto-start
@@ -128,6 +134,34 @@ def register(subparsers) -> None:
         "passphrase): a signing router between MAVSDK and the vehicle signs what the companion "
         "sends and drops what is not signed with the key",
     )
+    p.add_argument(
+        "--on-stall",
+        default="hold",
+        metavar="ACTION",
+        help="when the mission makes no progress or the autopilot rejects it: hold (default; the pilot "
+        "takes it from there), rtl, or continue (only stop adapting)",
+    )
+    p.add_argument(
+        "--stall-timeout",
+        type=float,
+        default=30.0,
+        metavar="S",
+        help="AUTO.MISSION with no new item and no movement along the path this long is a stall (default 30)",
+    )
+    p.add_argument(
+        "--on-end",
+        default="rtl",
+        metavar="ACTION",
+        help="--auto-start and a mission without RTL / LAND: at its end rtl (default), land or hold",
+    )
+    p.add_argument(
+        "--battery-reserve",
+        type=float,
+        default=20.0,
+        metavar="PCT",
+        help="battery percentage to land with: raise the speed floor so that the rest of the path and "
+        "the way home keep it, or return to launch (default 20)",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar, only log lines")
     p.add_argument(
         "--live-view",
@@ -148,7 +182,14 @@ def run(args) -> int:
 
     from companion.app import FlyConfig, fly
     from companion.flight_display import FlightDisplay
+    from companion.guards import GuardConfig
 
+    guards = GuardConfig(  # bad values: a one-line UserError, before anything opens
+        on_stall=args.on_stall,
+        stall_after_s=args.stall_timeout,
+        on_end=args.on_end,
+        battery_reserve_pct=args.battery_reserve,
+    )
     config = FlyConfig(
         connect=args.connect,
         camera=args.camera,
@@ -171,6 +212,7 @@ def run(args) -> int:
         progress=not args.no_progress,
         live_view=args.live_view,
         live_view_token=args.live_view_token,
+        guards=guards,
     )
     progress = FlightDisplay(enabled=True) if config.progress else None
     result = asyncio.run(fly(config, progress=progress))

@@ -1,0 +1,262 @@
+"""End-to-end: the companion's guards (companion.guards) against the real SITL bridge in lockstep, one flight
+per fault, each ending in the documented action with the flight log saying so:
+
+- stall: PX4's feasibility check rejects the mission (MIS_TKO_LAND_REQ 2: a landing item required, the
+  survey ends in RTL): "Mission rejected", AUTO.MISSION only hovers; the companion holds (--on-stall hold);
+- stall by the watchdog: a 120 s hold at a waypoint, no progress for --stall-timeout 8 s; --on-stall rtl;
+- end of mission in AUTO.MISSION: a mission without RTL / LAND, PX4 loiters after its last item; the
+  companion sends RTL (--on-end rtl) and the flight completes;
+- battery: at 25 % left (battery@T:25) with a 30 % reserve the companion returns to launch;
+- RC loss: PX4's failsafe (hold, then RTL, HEARTBEAT MAV_STATE_CRITICAL); the companion stops adapting and
+  sends nothing more.
+
+Small field, the tiny excess-green model of test_companion_flight.py, lockstep: each flight takes seconds of
+flying (the start-up, loading the model and connecting, takes the most).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import socket
+from pathlib import Path
+
+import pytest
+from sitl_fixtures import free_port
+
+from companion.app import EXIT_ABORTED, EXIT_OK, FlyConfig, fly
+from companion.flight_log import read_flight_log
+from companion.guards import GuardConfig
+from ground_tools.training.export import write_excess_green_model
+
+pytestmark = pytest.mark.slow  # every test here flies
+
+FIELD_SIZE = (12.0, 16.0)
+NOMINAL = 3.0
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp("companion-guards")
+
+
+@pytest.fixture(scope="module")
+def model(workdir) -> Path:
+    return write_excess_green_model(workdir / "exg.onnx")
+
+
+@pytest.fixture(scope="module")
+def field_dir(workdir) -> Path:
+    from mission.synth import write_synthetic_field
+
+    return write_synthetic_field(workdir / "field", seed=15, size_m=FIELD_SIZE)
+
+
+def fly_against_bridge(
+    workdir: Path,
+    field_dir: Path,
+    model: Path,
+    name: str,
+    *,
+    px4: str = "main",
+    faults: tuple[str, ...] = (),
+    params: dict[str, float] | None = None,
+    guards: GuardConfig | None = None,
+    mission: Path | None = None,
+    timeout_s: float = 150.0,
+):
+    """One flight of the real companion against the real bridge (lockstep, in a thread of this process)."""
+    from sitl_bridge.bridge import Bridge, BridgeConfig
+    from sitl_bridge.clock import ClockMode
+    from sitl_bridge.faults import parse_fault
+    from sitl_bridge.px4_profile import parse_px4_version
+
+    mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
+    bridge = Bridge(
+        BridgeConfig(
+            field_dir=field_dir,
+            mavlink_url=f"udpout://127.0.0.1:{mavlink_port}",
+            camera_url=f"tcp://127.0.0.1:{camera_port}",
+            clock=ClockMode.LOCKSTEP,
+            lockstep_timeout_s=10.0,
+            px4=parse_px4_version(px4),
+            faults=tuple(parse_fault(f) for f in faults),
+            params=params or {},
+        )
+    )
+    bridge.start()
+    log_dir = workdir / name
+    config = FlyConfig(
+        connect=f"udpin://127.0.0.1:{mavlink_port}",
+        camera=f"tcp://127.0.0.1:{camera_port}",
+        field=None if mission is not None else field_dir,
+        mission=mission,
+        model=model,
+        log_dir=log_dir,
+        auto_start=True,
+        nominal=NOMINAL,
+        progress=False,
+        end_timeout_s=60.0,
+        guards=guards or GuardConfig(),
+    )
+    try:
+        result = asyncio.run(asyncio.wait_for(fly(config), timeout_s))
+    finally:
+        bridge.stop()
+    log = read_flight_log(log_dir)
+    assert log.problems == [], log.problems  # readable, whole
+    return result, log
+
+
+def kinds(log) -> list[str]:
+    return [e["kind"] for e in log.events]
+
+
+def first(log, kind: str) -> dict:
+    return next(e for e in log.events if e["kind"] == kind)
+
+
+def kinds_after(log, kind: str) -> list[str]:
+    """The kinds of the events logged after the first `kind` (the log is in the order things happened)."""
+    found = kinds(log)
+    return found[found.index(kind) + 1 :]
+
+
+def vehicle_said(log, words: str) -> bool:
+    return any(e["kind"] == "vehicle" and words in e["message"] for e in log.events)
+
+
+def test_a_mission_the_autopilot_rejects_is_a_stall_and_the_companion_holds(workdir, field_dir, model):
+    result, log = fly_against_bridge(
+        workdir, field_dir, model, "rejected", px4="1.14", params={"MIS_TKO_LAND_REQ": 2}
+    )
+    assert vehicle_said(log, "Mission rejected: Landing waypoint")  # STATUSTEXT: 50 characters
+    stall = first(log, "stall")
+    assert stall["action"] == "hold"
+    assert "the autopilot rejected the mission: Mission rejected" in stall["message"]
+    assert first(log, "hold")["message"].startswith("hold: mission stalled")
+    assert result.exit_code == EXIT_ABORTED
+    assert result.outcome.endswith("the vehicle holds, the pilot has it")
+    assert "speed_sent" not in kinds_after(log, "stall")
+
+
+def planned_survey(field_dir: Path):
+    """The survey as the companion plans it from the bridge's home (the outline's first vertex)."""
+    from mission.field import load_field_dir
+    from mission.items import build_mission
+    from mission.planning import plan_coverage
+
+    folder = load_field_dir(field_dir)
+    lon, lat = folder.field.outline.exterior.coords[0][:2]
+    plan = plan_coverage(folder.field, start=(lat, lon))
+    return build_mission(plan, folder.field, nominal_speed=NOMINAL, home=(lat, lon))
+
+
+@pytest.fixture(scope="module")
+def mission_without_return(workdir, field_dir) -> Path:
+    """The survey less its final RTL item."""
+    from dataclasses import replace
+
+    from pymavlink.dialects.v20 import common as mavlink
+
+    from mission.formats import write_mission
+
+    mission = planned_survey(field_dir)
+    assert mission.items[-1].command == mavlink.MAV_CMD_NAV_RETURN_TO_LAUNCH
+    return write_mission(replace(mission, items=mission.items[:-1]), workdir / "no-return.plan")
+
+
+def test_a_mission_ending_in_auto_mission_gets_the_end_action(
+    workdir, field_dir, model, mission_without_return
+):
+    result, log = fly_against_bridge(
+        workdir, field_dir, model, "end-in-mission", px4="1.15", mission=mission_without_return
+    )
+    assert vehicle_said(log, "Mission finished, loitering")
+    kinds_in_order = kinds(log)
+    finished = kinds_in_order.index("mission_finished")
+    modes = [e["mode"] for e in log.events[:finished] if e["kind"] == "mode"]
+    assert modes[-1] == "MISSION"  # PX4 stays in AUTO.MISSION after the last item
+    assert kinds_in_order.index("rtl") > finished
+    assert first(log, "rtl")["message"] == "return to launch: mission finished"
+    assert (result.exit_code, result.outcome) == (EXIT_OK, "mission complete"), result.outcome
+    assert "stall" not in kinds(log)
+
+
+@pytest.fixture(scope="module")
+def mission_with_a_long_hold(workdir, field_dir) -> Path:
+    """The survey with a 120 s hold at its second waypoint: in AUTO.MISSION, and no progress."""
+    from dataclasses import replace
+
+    from pymavlink.dialects.v20 import common as mavlink
+
+    from mission.formats import write_mission
+
+    mission = planned_survey(field_dir)
+    waypoints = [i for i, item in enumerate(mission.items) if item.command == mavlink.MAV_CMD_NAV_WAYPOINT]
+    items = list(mission.items)
+    items[waypoints[1]] = replace(items[waypoints[1]], param1=120.0)
+    return write_mission(replace(mission, items=items), workdir / "long-hold.plan")
+
+
+def test_no_progress_for_the_stall_timeout_is_a_stall_and_rtl(
+    workdir, field_dir, model, mission_with_a_long_hold
+):
+    result, log = fly_against_bridge(
+        workdir,
+        field_dir,
+        model,
+        "no-progress",
+        mission=mission_with_a_long_hold,
+        guards=GuardConfig(on_stall="rtl", stall_after_s=8.0),
+    )
+    stall = first(log, "stall")
+    assert stall["action"] == "rtl"
+    assert stall["reason"].startswith("no mission progress for 8 s in AUTO.MISSION")
+    assert first(log, "rtl")["message"] == f"return to launch: mission stalled: {stall['reason']}"
+    assert "speed_sent" not in kinds_after(log, "stall")
+    assert result.exit_code == EXIT_ABORTED
+    assert result.outcome == (
+        f"the vehicle returned and landed before the mission's end (mission stalled: {stall['reason']})"
+    )
+
+
+def test_battery_below_the_reserve_returns_to_launch(workdir, field_dir, model):
+    result, log = fly_against_bridge(
+        workdir,
+        field_dir,
+        model,
+        "battery",
+        faults=("battery@12:25",),
+        guards=GuardConfig(battery_reserve_pct=30.0),
+    )
+    battery = first(log, "battery_rtl")
+    # the first BATTERY_STATUS after the drop: 25 %, or a percent less as the battery drains on
+    assert 24.0 <= battery["battery_pct"] <= 25.0
+    assert (
+        f"battery {battery['battery_pct']:.0f} % left, at or below the reserve of 30 %" in battery["message"]
+    )
+    assert first(log, "rtl")["message"] == "return to launch: battery reserve 30 %"
+    assert result.exit_code == EXIT_ABORTED
+    assert result.outcome == "the vehicle returned and landed before the mission's end (battery reserve 30 %)"
+    assert "speed_sent" not in kinds_after(log, "battery_rtl")
+
+
+def test_rc_loss_failsafe_stops_the_adaptation_and_the_companion_commands_nothing(workdir, field_dir, model):
+    result, log = fly_against_bridge(workdir, field_dir, model, "rc-loss", faults=("rc-loss@12",))
+    failsafe = first(log, "failsafe")
+    assert "no more speed or mode commands" in failsafe["message"]
+    assert vehicle_said(log, "Failsafe activated: RC loss")
+    # Events carry the vehicle time of the latest position heard; in lockstep the frame at the next whole
+    # second can be in flight while the failsafe's words arrive: from the frame after it on, nothing is sent.
+    later_frames = [f for f in log.frames if f["t"] >= failsafe["t"] + 1.0]
+    assert later_frames, "the flight ended at the failsafe: nothing shows the companion kept quiet"
+    assert not any(f.get("sent") for f in later_frames)
+    assert not any(f.get("adapting") for f in later_frames)
+    assert not {"speed_sent", "rtl", "hold", "land"} & set(kinds_after(log, "failsafe"))
+    after = kinds(log).index("failsafe")
+    modes = [e["mode"] for e in log.events[after:] if e["kind"] == "mode"]
+    assert "RETURN_TO_LAUNCH" in modes  # the autopilot's own action, after its hold
+    assert result.exit_code == EXIT_ABORTED
+    assert result.outcome.startswith(
+        "the vehicle returned and landed before the mission's end (autopilot failsafe:"
+    )
