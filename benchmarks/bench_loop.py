@@ -18,8 +18,6 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import socket
-import subprocess
 import sys
 import tempfile
 import time
@@ -30,17 +28,12 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from benchmarks._sitl import lockstep_bridge  # noqa: E402
 from companion.app import FlyConfig, fly  # noqa: E402
 from companion.flight_log import read_flight_log  # noqa: E402
 from companion.perception import DEFAULT_MODEL  # noqa: E402
 from ground_tools.training.export import write_excess_green_model  # noqa: E402
 from mission.synth import write_synthetic_field  # noqa: E402
-
-
-def free_port(kind=socket.SOCK_DGRAM) -> int:
-    with socket.socket(socket.AF_INET, kind) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def percentiles(values: list[float]) -> str:
@@ -69,38 +62,10 @@ def main() -> int:
             DEFAULT_MODEL if DEFAULT_MODEL.is_file() else write_excess_green_model(tmp / "exg.onnx")
         )
         field = write_synthetic_field(tmp / "field", seed=args.seed, size_m=(width, height))
-        mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
-        bridge = subprocess.Popen(
-            [
-                sys.executable,
-                "-m",
-                "overfomo",
-                "sitl",
-                "--field",
-                str(field),
-                "--lockstep",
-                "--mavlink",
-                f"udpout://127.0.0.1:{mavlink_port}",
-                "--camera",
-                f"tcp://127.0.0.1:{camera_port}",
-            ],
-            cwd=REPO,
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.PIPE,
-            text=True,
-        )
-        try:
-            deadline = time.monotonic() + 30
-            while True:  # the bridge says "sitl ready" once it listens
-                line = bridge.stderr.readline()
-                if "sitl ready" in line:
-                    break
-                if not line and bridge.poll() is not None or time.monotonic() > deadline:
-                    print(f"the bridge did not start: {line}", file=sys.stderr)
-                    return 1
+        with lockstep_bridge(field) as bridge:
             config = FlyConfig(
-                connect=f"udpin://127.0.0.1:{mavlink_port}",
-                camera=f"tcp://127.0.0.1:{camera_port}",
+                connect=bridge.connect,
+                camera=bridge.camera,
                 field=field,
                 model=model,
                 log_dir=tmp / "log",
@@ -110,12 +75,6 @@ def main() -> int:
             started = time.monotonic()
             result = asyncio.run(asyncio.wait_for(fly(config), 300))
             wall = time.monotonic() - started
-        finally:
-            bridge.terminate()
-            try:
-                bridge.wait(10)
-            except subprocess.TimeoutExpired:
-                bridge.kill()
         log = read_flight_log(tmp / "log")
 
     frames = log.frames

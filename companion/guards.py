@@ -1,5 +1,6 @@
 """The companion's guards for real vehicles, as pure decisions: no I/O, no clock of their own (times are
-seconds of vehicle time), so each rule is tested directly. companion.adaptation feeds them telemetry and acts.
+seconds of vehicle time), so each rule is tested directly. companion.vehicle_watch feeds them telemetry and
+acts.
 
 - `MissionWatchdog`: AUTO.MISSION with no new item and no movement along the path for `stall_after_s`.
 - `mission_rejection_text`: a STATUSTEXT saying the autopilot will not fly the mission (PX4's feasibility

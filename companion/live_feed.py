@@ -15,24 +15,11 @@ from typing import Any
 
 from pymavlink.dialects.v20 import common as mavlink
 
+from companion.flight_log import FRAME_KEYS
+
 CLIENT_QUEUE_LENGTH = 16  # updates a page may fall behind before it loses the oldest (about 16 frames)
-PAGE_FRAME_KEYS = (
-    "seq",
-    "t",
-    "lat",
-    "lon",
-    "alt",
-    "yaw",
-    "speed",
-    "speed_cmd",
-    "cr",
-    "cl",
-    "G",
-    "infer_ms",
-    "fallback",
-    "mode",
-    "adapting",
-)
+# Every key a logged frame has (but `image`, which page_frame turns into a flag), and the control state.
+PAGE_FRAME_KEYS = tuple(key for key in FRAME_KEYS if key != "image") + ("fallback", "mode", "adapting")
 
 
 # --- what the page shows (pure) --------------------------------------------------------------------------------

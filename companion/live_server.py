@@ -1,17 +1,20 @@
 """The live view's web server: aiohttp in the caller's event loop, serving the page (companion/live_static/),
-the updates of a LiveFeed as server-sent events (/updates) and each frame's image (/frame/SEQ). With a
-token, every request must present it (`?token=`, `Authorization: Bearer`, or the cookie the page gets with
-it). A page that stops reading holds only its own handler, blocked on its own socket.
+the updates of a LiveFeed as server-sent events (/updates) and each frame's image (/frame/SEQ: its small
+copy from PageImages where there is one, else the log's file). With a token, every request must present it
+(`?token=`, `Authorization: Bearer`, or the cookie the page gets with it). A page that stops reading holds
+only its own handler, blocked on its own socket.
 """
 
 from __future__ import annotations
 
 import asyncio
+import collections
 import contextlib
 import hmac
 import ipaddress
 import json
 import logging
+import mimetypes
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,6 +31,7 @@ STATIC_DIR = Path(__file__).with_name("live_static")
 HEARTBEAT_S = 10.0  # an SSE comment this often: a closed page is noticed, proxies keep the stream open
 SHUTDOWN_S = 1.0  # how long stopping waits for pages that do not read
 TOKEN_COOKIE = "overfomo_live_token"
+PAGE_IMAGES_KEPT = 256  # the newest frames' small images held for the pages (about 10 kB each at VGA)
 
 
 # --- configuration ---------------------------------------------------------------------------------------------
@@ -64,6 +68,26 @@ def parse_listen(text: str, *, token: str | None = None) -> LiveViewConfig:
     return LiveViewConfig(host=host, port=int(port_text), token=token)
 
 
+# --- the pages' small images ----------------------------------------------------------------------------------
+
+
+class PageImages:
+    """The newest frames' images as the page shows them (small JPEGs, see companion.live_view), by seq, at
+    most `kept`: older ones are served from the log's files. Event loop only."""
+
+    def __init__(self, kept: int = PAGE_IMAGES_KEPT):
+        self.kept = kept
+        self._images: collections.OrderedDict[int, bytes] = collections.OrderedDict()
+
+    def add(self, seq: int, data: bytes) -> None:
+        self._images[seq] = data
+        while len(self._images) > self.kept:
+            self._images.popitem(last=False)
+
+    def get(self, seq: int) -> bytes | None:
+        return self._images.get(seq)
+
+
 # --- the server ------------------------------------------------------------------------------------------------
 
 
@@ -75,6 +99,10 @@ class LiveViewServer:
         self._runner: web.AppRunner | None = None
         self._closing = False
         self._handlers: set[asyncio.Task] = set()
+        self.page_images = PageImages()
+        # Open update streams. Also read from the flight log's thread (an int: a stale value costs one
+        # frame's small image, made or not made, at most).
+        self.pages_open = 0
 
     @property
     def url(self) -> str:
@@ -161,11 +189,27 @@ class LiveViewServer:
             content_type="application/json",
         )
 
-    async def _frame_image(self, request: web.Request) -> web.StreamResponse:
-        path = self.feed.image_file(int(request.match_info["seq"]))
-        if path is None:
+    async def _frame_image(self, request: web.Request) -> web.Response:
+        seq = int(request.match_info["seq"])
+        small = self.page_images.get(seq)
+        if small is not None:
+            return web.Response(
+                body=small, content_type="image/jpeg", headers={"Cache-Control": "max-age=3600"}
+            )
+        # One read in a worker thread, not a FileResponse (stat, open, sendfile, close: three thread hops
+        # and a writer per image): a page fetches every frame's image, the flight's loop serves it.
+        path = self.feed.image_file(seq)
+        try:
+            body = await asyncio.get_running_loop().run_in_executor(None, path.read_bytes) if path else None
+        except OSError:
+            body = None
+        if body is None:
             raise web.HTTPNotFound(text="no image for this frame\n")
-        return web.FileResponse(path, headers={"Cache-Control": "max-age=3600"})
+        return web.Response(
+            body=body,
+            content_type=mimetypes.guess_type(path.name)[0] or "application/octet-stream",
+            headers={"Cache-Control": "max-age=3600"},
+        )
 
     async def _updates(self, request: web.Request) -> web.StreamResponse:
         """Server-sent events: the whole state first, then each update as it comes."""
@@ -181,6 +225,7 @@ class LiveViewServer:
         if task is not None:
             self._handlers.add(task)
         page = self.feed.connect()
+        self.pages_open += 1
         try:
             await response.write(b"retry: 1000\n\n" + sse_message("snapshot", self.feed.snapshot()))
             while not self._closing:
@@ -198,6 +243,7 @@ class LiveViewServer:
         except ConnectionError:  # the page went away
             pass
         finally:
+            self.pages_open -= 1
             self.feed.disconnect(page)
             if task is not None:
                 self._handlers.discard(task)

@@ -1,6 +1,6 @@
-"""Mission transfer: our mission items as MAVSDK's raw ones, and an upload that the vehicle proves by giving
-the same mission back. The conversions and the comparison are pure; `upload_and_verify` drives a link's
-upload / download commands.
+"""Mission transfer: our mission items as MAVSDK's raw ones (`mission.items.item_from_wire` reads them back),
+and an upload that the vehicle proves by giving the same mission back. The conversion and the comparison are
+pure; `upload_and_verify` drives a link's upload / download commands.
 """
 
 from __future__ import annotations
@@ -9,72 +9,20 @@ import asyncio
 import contextlib
 import math
 from collections.abc import Callable
-from typing import Any, Protocol
+from typing import Protocol
 
 from pymavlink.dialects.v20 import common as mavlink
 
 from companion.link import CommandFailed, LinkError
-
-# Frames whose x / y are WGS84 degrees (scaled by 1e7 in MISSION_ITEM_INT).
-GLOBAL_FRAMES = frozenset(
-    {
-        mavlink.MAV_FRAME_GLOBAL,
-        mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT,
-        mavlink.MAV_FRAME_GLOBAL_INT,
-        mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT,
-        mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT,
-        mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT_INT,
-    }
-)
+from mission.items import MissionItem, item_to_wire
 
 
-def to_mavsdk_item(item: Any, mission_type: int = mavlink.MAV_MISSION_TYPE_MISSION):
-    """A mission item (seq, frame, command, current, autocontinue, param1..4, x = lat deg, y = lon deg, z)
-    as MAVSDK's raw MissionItem (x, y scaled to int32 for global frames)."""
-    from mavsdk.plugins.mission_raw import MissionItem
+def to_mavsdk_item(item: MissionItem, mission_type: int = mavlink.MAV_MISSION_TYPE_MISSION):
+    """A mission item (x = lat deg, y = lon deg) as MAVSDK's raw MissionItem (x, y scaled to int32 for
+    global frames)."""
+    from mavsdk.plugins.mission_raw import MissionItem as RawMissionItem
 
-    frame = int(item.frame)
-    if frame in GLOBAL_FRAMES:
-        x, y = int(round(float(item.x) * 1e7)), int(round(float(item.y) * 1e7))
-    else:
-        x, y = int(round(float(item.x))), int(round(float(item.y)))
-    return MissionItem(
-        seq=int(item.seq),
-        frame=frame,
-        command=int(item.command),
-        current=int(item.current),
-        autocontinue=int(item.autocontinue),
-        param1=float(item.param1),
-        param2=float(item.param2),
-        param3=float(item.param3),
-        param4=float(item.param4),
-        x=x,
-        y=y,
-        z=float(item.z),
-        mission_type=mission_type,
-    )
-
-
-def from_mavsdk_item(raw: Any):
-    """A raw MAVSDK MissionItem (as downloaded) as our mission item (x = lat deg, y = lon deg)."""
-    from mission.items import MissionItem
-
-    frame = int(raw.frame)
-    scale = 1e-7 if frame in GLOBAL_FRAMES else 1.0
-    return MissionItem(
-        seq=int(raw.seq),
-        frame=frame,
-        command=int(raw.command),
-        current=int(raw.current),
-        autocontinue=int(raw.autocontinue),
-        param1=float(raw.param1),
-        param2=float(raw.param2),
-        param3=float(raw.param3),
-        param4=float(raw.param4),
-        x=int(raw.x) * scale,
-        y=int(raw.y) * scale,
-        z=float(raw.z),
-    )
+    return RawMissionItem(**item_to_wire(item), mission_type=mission_type)
 
 
 def is_wpl_home_row(items: list) -> bool:

@@ -18,8 +18,9 @@ from pymavlink.dialects.v20 import common as mavlink
 
 from companion.control import SafetyLimits
 from companion.law_file import LoadedLaw, load_law
-from companion.mission_transfer import GLOBAL_FRAMES, from_mavsdk_item, is_wpl_home_row
+from companion.mission_transfer import is_wpl_home_row
 from mission.errors import UserError
+from mission.items import GLOBAL_FRAMES, item_from_wire
 
 # Mission items that fly to a position (the rest are speeds, camera triggers, returns).
 POSITIONAL_COMMANDS = frozenset(
@@ -223,7 +224,7 @@ def mission_for_home(inputs: Inputs, home: Home, *, max_home_distance_m: float) 
 def mission_from_vehicle(raw_items: list, home: Home, *, max_home_distance_m: float) -> MissionPlan:
     """The mission downloaded from the vehicle (the ground station owns it), checked to be for this place.
     A QGC WPL home row uploaded as item 0 is recognised: the flight starts after it."""
-    items = [from_mavsdk_item(raw) for raw in raw_items]
+    items = [item_from_wire(raw) for raw in raw_items]
     first_item = 1 if is_wpl_home_row(items) else 0
     check_mission_is_here(items[first_item:], home, max_home_distance_m)
     return MissionPlan(

@@ -214,7 +214,7 @@ class FlightView:
 
     label: str
     grid: object
-    ssim_map: np.ndarray | None
+    ssim_map: np.ndarray | None  # over the grid, at full or display resolution (drawn at display resolution)
     ssim_histogram: dict | None
     frames: list[dict] = field(default_factory=list)
     background: np.ndarray | None = None

@@ -67,6 +67,16 @@ def labels_preview(labels: np.ndarray, region: np.ndarray | None = None) -> np.n
     return small
 
 
+def display_background(result) -> np.ndarray:
+    """The background of a scored flight's path figure (ground_tools.scoring.ScoreResult): the field's
+    orthomosaic on the scoring grid (the mosaic where the field has none), grey outside the field."""
+    background = result.reference_rgb if result.reference_rgb is not None else result.mosaic_rgb
+    step = display_step(background.shape)
+    small = background[::step, ::step].copy()
+    small[~result.region[::step, ::step]] = UNCOVERED_GREY
+    return small
+
+
 def histogram_floor(histograms: Sequence[dict]) -> float:
     """Where the SSIM histograms' x axis starts: below the lowest 0.5 % of any of them, at most 0.5."""
     floor = 0.5
@@ -161,11 +171,7 @@ def save_flight_figures(
         out["ssim"] = save_figure(fig, out_dir / "ssim.png")
     if frames:
         fig, ax = plt.subplots(figsize=(6, 7))
-        background = result.reference_rgb if result.reference_rgb is not None else result.mosaic_rgb
-        step = display_step(background.shape)
-        background = background[::step, ::step].copy()
-        background[~result.region[::step, ::step]] = UNCOVERED_GREY
-        sc = plot_path(ax, frames, grid, background, title or "path")
+        sc = plot_path(ax, frames, grid, display_background(result), title or "path")
         fig.colorbar(sc, ax=ax, shrink=0.7, label="commanded speed (m/s)")
         out["path"] = save_figure(fig, out_dir / "path.png")
     return out

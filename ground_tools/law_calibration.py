@@ -139,27 +139,41 @@ def blur_length_model(exposure_ms: float | None, camera: CameraModel) -> tuple[C
     return blur_length, f"physical: L = v t_exp / GSD, t_exp {exposure_ms:g} ms, GSD {camera.gsd_m:.5f} m"
 
 
-def _measure(
+def _measure_and_fit(
     segmenter: Any,
     frames: list[np.ndarray],
+    fit: Callable[..., Any],
     *,
     nominal: float,
     q: float,
     steps: int,
     blur_length,
+    cr_points,
+    w1_fraction: float,
     min_cr: float,
     metrics,
     progress: ProgressCallback,
 ):
+    """What the two calibrations share: the sweep over the frames with cr >= `min_cr`, and
+    `fit(sweep, nominal=, q=, cr_points=, w1_fraction=, blur_length=)` of it. Returns (sweep, fitted)."""
+    blur_length = blur_length or blur_length_px
     sweep = sweep_speeds(
         segmenter,
         frames,
         calibration_speeds(nominal, q, steps=steps),
-        blur_length=blur_length or blur_length_px,
+        blur_length=blur_length,
         metrics=metrics,
         progress=progress,
+    ).frames_with_cr(min_cr)  # a CalibrationError is a UserError: one line, exit 2
+    fitted = fit(
+        sweep,
+        nominal=nominal,
+        q=q,
+        cr_points=tuple(cr_points) if cr_points else None,
+        w1_fraction=w1_fraction,
+        blur_length=blur_length,
     )
-    return sweep.frames_with_cr(min_cr)  # a CalibrationError is a UserError: one line, exit 2
+    return sweep, fitted
 
 
 def calibrate(
@@ -177,26 +191,24 @@ def calibrate(
     progress: ProgressCallback = no_progress,
 ):
     """Measure and fit: returns (sweep, key points), the sweep over the frames with cr >= `min_cr` only."""
-    sweep = _measure(
+
+    def fit(sweep, **options):
+        return calibrate_key_points(sweep.cl_by_speed, **options)
+
+    return _measure_and_fit(
         segmenter,
         frames,
+        fit,
         nominal=nominal,
         q=q,
         steps=steps,
         blur_length=blur_length,
+        cr_points=cr_points,
+        w1_fraction=w1_fraction,
         min_cr=min_cr,
         metrics=metrics,
         progress=progress,
     )
-    key_points = calibrate_key_points(
-        sweep.cl_by_speed,
-        nominal=nominal,
-        q=q,
-        cr_points=tuple(cr_points) if cr_points else None,
-        w1_fraction=w1_fraction,
-        blur_length=blur_length or blur_length_px,
-    )
-    return sweep, key_points
 
 
 def calibrate_cr_conditioned(
@@ -215,29 +227,24 @@ def calibrate_cr_conditioned(
     progress: ProgressCallback = no_progress,
 ) -> tuple[Any, CrConditionedCalibration]:
     """Measure as `calibrate`, fit the cr-conditioned law: returns (sweep, CrConditionedCalibration)."""
-    sweep = _measure(
+
+    def fit(sweep, **options):
+        return fit_cr_conditioned(sweep.speeds, sweep.cr, sweep.cl, knots=knots, **options)
+
+    return _measure_and_fit(
         segmenter,
         frames,
+        fit,
         nominal=nominal,
         q=q,
         steps=steps,
         blur_length=blur_length,
+        cr_points=cr_points,
+        w1_fraction=w1_fraction,
         min_cr=min_cr,
         metrics=metrics,
         progress=progress,
     )
-    fitted = fit_cr_conditioned(
-        sweep.speeds,
-        sweep.cr,
-        sweep.cl,
-        nominal=nominal,
-        q=q,
-        knots=knots,
-        cr_points=tuple(cr_points) if cr_points else None,
-        w1_fraction=w1_fraction,
-        blur_length=blur_length or blur_length_px,
-    )
-    return sweep, fitted
 
 
 def calibration_record(

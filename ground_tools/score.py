@@ -12,7 +12,13 @@ from companion.perception import DEFAULT_MODEL, load_segmenter
 from ground_tools.frames import mission_frames
 from ground_tools.geotiff import Mosaic
 from ground_tools.score_grid import check_overlap, field_bounds_in, load_field_rasters
-from ground_tools.scoring import flight_summary, score_mosaic
+from ground_tools.scoring import (
+    DISPLAY_MAPS_FILE,
+    display_maps,
+    flight_summary,
+    score_mosaic,
+    write_display_maps,
+)
 from ground_tools.tiled_segmentation import SegmenterLike
 from mission.errors import UserError
 from mission.files import write_json_atomic
@@ -45,6 +51,7 @@ class ScoreRun:
     model: Path | None = None
     figures: bool = True
     ssim: bool = True
+    display_maps: bool = False  # also write DISPLAY_MAPS_FILE (the evaluation's report draws from it)
     title: str = ""
 
 
@@ -110,6 +117,8 @@ def run_score(
             mosaic.grid,
             tags={"flight_log": source.resolve(), "frames_used": frames_used},
         )
+    if run.display_maps:
+        write_display_maps(run.out_dir / DISPLAY_MAPS_FILE, display_maps(result))
     if run.figures:
         from ground_tools.figures import save_flight_figures
 

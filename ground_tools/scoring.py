@@ -6,10 +6,14 @@ the labels are known. A field without labels still gets coverage and SSIM (a par
 
 from __future__ import annotations
 
+import zipfile
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
+from pyproj import CRS
 
+from ground_tools.figures import display_background, display_step
 from ground_tools.frames import camera_of_log, mission_frames, mission_window
 from ground_tools.geotiff import Mosaic
 from ground_tools.metrics import CROP, WEED, coverage_fraction, iou_per_class, ssim_histogram, ssim_map
@@ -25,6 +29,7 @@ from ground_tools.score_grid import (
 )
 from ground_tools.tiled_segmentation import SegmenterLike, segment_tiled
 from mission.errors import FieldError
+from mission.files import atomic_path
 from mission.progress import ProgressCallback, no_progress
 
 
@@ -42,6 +47,71 @@ class ScoreResult:
     mosaic_rgb: np.ndarray | None = None
     ssim_map: np.ndarray | None = None
     problems: list[str] = field(default_factory=list)
+
+
+DISPLAY_MAPS_FILE = "display_maps.npz"
+
+
+@dataclass(kw_only=True)
+class DisplayMaps:
+    """What a scored flight's map figures draw, at display resolution (ground_tools.figures.display_step):
+    small enough to keep next to score.json, so that the evaluation's report draws a flight's SSIM map and
+    path without scoring its mosaic again."""
+
+    grid: MosaicGrid  # the scoring grid (the figures' extent and the path's coordinates)
+    background: np.ndarray  # uint8 RGB: the reference (or the mosaic), grey outside the field
+    ssim_map: np.ndarray | None  # float32, NaN where not scored
+
+
+def display_maps(result: ScoreResult) -> DisplayMaps:
+    ssim = None
+    if result.ssim_map is not None:
+        step = display_step(result.ssim_map.shape)
+        ssim = np.ascontiguousarray(result.ssim_map[::step, ::step])
+    return DisplayMaps(grid=result.grid, background=display_background(result), ssim_map=ssim)
+
+
+def write_display_maps(path: Path, maps: DisplayMaps) -> Path:
+    """An .npz (compressed; float32 SSIM kept exact, so the figures drawn from it are the same)."""
+    g = maps.grid
+    arrays = {
+        "background": maps.background,
+        "crs_wkt": np.array(g.crs.to_wkt()),
+        "origin_gsd": np.array([g.west, g.north, g.gsd_m], np.float64),
+        "size_px": np.array([g.width, g.height], np.int64),
+    }
+    if maps.ssim_map is not None:
+        arrays["ssim_map"] = maps.ssim_map
+    with atomic_path(path) as staged, open(staged, "wb") as fh:
+        np.savez_compressed(fh, **arrays)
+    return path
+
+
+def read_display_maps(path: Path) -> DisplayMaps:
+    """The maps `write_display_maps` wrote; OSError / ValueError / KeyError when the file is not one."""
+    try:
+        return _read_display_maps(path)
+    except zipfile.BadZipFile as exc:  # a truncated or damaged file
+        raise ValueError(f"{path} is damaged ({exc})") from None
+
+
+def _read_display_maps(path: Path) -> DisplayMaps:
+    with np.load(path, allow_pickle=False) as data:
+        west, north, gsd_m = (float(v) for v in data["origin_gsd"])
+        width, height = (int(v) for v in data["size_px"])
+        grid = MosaicGrid(
+            crs=CRS.from_wkt(str(data["crs_wkt"])),
+            west=west,
+            north=north,
+            gsd_m=gsd_m,
+            width=width,
+            height=height,
+        )
+        return DisplayMaps(
+            grid=grid,
+            background=data["background"],
+            ssim_map=data["ssim_map"] if "ssim_map" in data.files else None,
+        )
 
 
 def flight_summary(flight) -> dict:

@@ -18,7 +18,11 @@ from pymavlink.dialects.v20.common import (
     MAV_CMD_NAV_RETURN_TO_LAUNCH,
     MAV_CMD_NAV_TAKEOFF,
     MAV_CMD_NAV_WAYPOINT,
+    MAV_FRAME_GLOBAL_INT,
+    MAV_FRAME_GLOBAL_RELATIVE_ALT,
     MAV_FRAME_GLOBAL_RELATIVE_ALT_INT,
+    MAV_FRAME_GLOBAL_TERRAIN_ALT,
+    MAV_FRAME_GLOBAL_TERRAIN_ALT_INT,
     MAV_FRAME_MISSION,
     SPEED_TYPE_GROUNDSPEED,
     enums,
@@ -30,6 +34,20 @@ from mission.camera import CameraModel
 from mission.errors import MissionError
 
 DEGREE_DIGITS = 7  # MISSION_ITEM_INT: degrees * 1e7
+
+# Frames whose x / y are WGS84 degrees (scaled by 1e7 in MISSION_ITEM_INT).
+GLOBAL_FRAMES = frozenset(
+    {
+        MAV_FRAME_GLOBAL,
+        MAV_FRAME_GLOBAL_RELATIVE_ALT,
+        MAV_FRAME_GLOBAL_INT,
+        MAV_FRAME_GLOBAL_RELATIVE_ALT_INT,
+        MAV_FRAME_GLOBAL_TERRAIN_ALT,
+        MAV_FRAME_GLOBAL_TERRAIN_ALT_INT,
+    }
+)
+_INT_FIELDS = ("seq", "frame", "command", "current", "autocontinue", "x", "y")
+_FLOAT_FIELDS = ("param1", "param2", "param3", "param4", "z")
 
 
 def _same_float(a: float, b: float) -> bool:
@@ -71,6 +89,28 @@ class MissionItem:
         """The command's MAVLink name without the MAV_CMD_ prefix, e.g. NAV_WAYPOINT."""
         entry = enums["MAV_CMD"].get(self.command)
         return entry.name.removeprefix("MAV_CMD_") if entry is not None else f"MAV_CMD_{self.command}"
+
+
+def wire_fields(wire) -> dict[str, int | float]:
+    """The MISSION_ITEM_INT item fields of `wire` (a pymavlink message, MAVSDK's raw item, anything that has
+    them), as ints and floats: x / y as they are on the wire."""
+    return {name: int(getattr(wire, name)) for name in _INT_FIELDS} | {
+        name: float(getattr(wire, name)) for name in _FLOAT_FIELDS
+    }
+
+
+def item_to_wire(item: MissionItem) -> dict[str, int | float]:
+    """A mission item (x / y in float degrees) as MISSION_ITEM_INT's item fields: x / y are degrees * 1e7 in
+    the global frames and unscaled in the others, rounded to ints."""
+    scale = 1e7 if int(item.frame) in GLOBAL_FRAMES else 1.0
+    return wire_fields(item) | {"x": round(float(item.x) * scale), "y": round(float(item.y) * scale)}
+
+
+def item_from_wire(wire) -> MissionItem:
+    """MISSION_ITEM_INT's item fields (see `wire_fields`) as a mission item, x / y in float degrees."""
+    fields = wire_fields(wire)
+    scale = 1e-7 if fields["frame"] in GLOBAL_FRAMES else 1.0
+    return MissionItem(**(fields | {"x": fields["x"] * scale, "y": fields["y"] * scale}))
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -4,11 +4,13 @@
 Starts `overfomo sitl` as a child process (MAVLink on udpin://127.0.0.1:PORT, camera on a free TCP port) and
 sends its MAVLink port random bytes, truncated and bit-flipped frames and well-formed messages with hostile
 values (NaN / inf / huge command and PARAM_SET values, MISSION_COUNT 65535, out-of-range sequence numbers,
-junk parameter names), and its camera port garbage, bad acks and connection resets. Every `--probe-every`
-inputs it checks that the bridge still answers (PARAM_REQUEST_READ -> PARAM_VALUE within 2 s). At the end
+junk parameter names), and its camera port garbage, bad acks and connection resets (`--only KIND`,
+repeatable: just those kinds). Every `--probe-every` inputs it checks that the bridge still answers
+(PARAM_REQUEST_READ -> PARAM_VALUE within 5 s). At the end
 it lands and disarms whatever the fuzz left flying, clears the stored lists and flies a small mission with
 pymavlink to touch-down. Prints (and with --json writes) the figures: inputs sent per kind, crashes, hangs,
-the bridge's resident memory before and after, and whether the flight succeeded.
+the bridge's resident memory before and after (with `--rss-every N`: every N inputs, the curve), and whether
+the flight succeeded.
 
     python scripts/fuzz_bridge.py --field FIELD_DIR --inputs 20000 --seed 1 --json fuzz.json
 """
@@ -131,9 +133,14 @@ def hostile_message(rng: random.Random):
     return mavlink.MAVLink_mission_set_current_message(1, 1, rng.randrange(65536))
 
 
+# --only's names -> the draws of Fuzzer.one they stand for (hostile messages are drawn twice as often)
+INPUT_KINDS = {"random": (0,), "truncated": (1,), "bit-flipped": (2,), "hostile": (3, 4), "camera": (5,)}
+
+
 class Fuzzer:
-    def __init__(self, port: int, camera: tuple[str, int], rng: random.Random):
+    def __init__(self, port: int, camera: tuple[str, int], rng: random.Random, only: tuple[str, ...] = ()):
         self.port, self.camera, self.rng = port, camera, rng
+        self.draws = tuple(d for name in only for d in INPUT_KINDS[name])  # empty: every kind
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.mav = mavlink.MAVLink(None, srcSystem=rng.randrange(2, 250), srcComponent=190)
         self.counts: dict[str, int] = {}
@@ -147,7 +154,7 @@ class Fuzzer:
 
     def one(self) -> None:
         rng = self.rng
-        kind = rng.randrange(6)
+        kind = rng.choice(self.draws) if self.draws else rng.randrange(6)
         if kind == 0:
             self._send("random bytes", bytes(rng.randrange(256) for _ in range(rng.randrange(1, 300))))
         elif kind in (1, 2):
@@ -322,7 +329,23 @@ def main(argv=None) -> int:
     parser.add_argument("--speedup", default="10", help="the bridge's --speedup for the final flight")
     parser.add_argument("--json", help="write the figures here")
     parser.add_argument("--log", help="write the bridge's log (stderr) here")
+    parser.add_argument(
+        "--only",
+        action="append",
+        choices=sorted(INPUT_KINDS),
+        default=[],
+        help="send only this kind of input (repeatable; default: all kinds)",
+    )
+    parser.add_argument(
+        "--rss-every",
+        type=int,
+        default=0,
+        metavar="N",
+        help="record the bridge's resident memory every N inputs (printed to stderr, and in --json)",
+    )
     args = parser.parse_args(argv)
+    if args.inputs < 1 or args.probe_every < 1 or args.rss_every < 0:
+        parser.error("--inputs and --probe-every must be at least 1, --rss-every at least 0")
     rng = random.Random(args.seed)
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         s.bind(("127.0.0.1", 0))
@@ -363,10 +386,17 @@ def main(argv=None) -> int:
         warm_up(gcs)
         time.sleep(1.0)
         figures["rss_before_kb"] = rss_kb(bridge.pid)
-        fuzzer = Fuzzer(port, camera, rng)
+        fuzzer = Fuzzer(port, camera, rng, tuple(args.only))
+        if args.rss_every:
+            figures["rss_curve"] = [[0, figures["rss_before_kb"]]]  # [inputs, RSS kB]
+            print("inputs rss_kb", file=sys.stderr)
+            print(f"0 {figures['rss_before_kb']}", file=sys.stderr)
         started = time.monotonic()
         for n in range(1, args.inputs + 1):
             fuzzer.one()
+            if args.rss_every and n % args.rss_every == 0 and bridge.poll() is None:
+                figures["rss_curve"].append([n, rss_kb(bridge.pid)])
+                print(f"{n} {figures['rss_curve'][-1][1]}", file=sys.stderr, flush=True)
             if n % 50 == 0:
                 gcs.recv_match(blocking=False)  # keep our socket's buffer from filling
                 while gcs.recv_match(blocking=False) is not None:

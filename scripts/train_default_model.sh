@@ -2,9 +2,11 @@
 # Rebuild companion/models/default.{onnx,json,pt,int8.xml,int8.bin} and the calibrated law as shipped
 # (docs/model.md). About 2 hours on one free CPU core of the development machine (Xeon, AVX-512, no AMX).
 #
-# The shipped model (v3) is a fine-tune of v2 (commit a6ceba5's companion/models/default.pt) on fields drawn
+# The candidate v3 is a fine-tune of v2 (commit a6ceba5's companion/models/default.pt) on fields drawn
 # at 1 cm with every size in metres (mission/synth, generator 2) and seen at the camera's GSD as the camera
 # emulator renders them (mission/resample): the domain every flight flies. Needs `make venv-train`.
+# Not shipped yet: with this recipe the fine-tune under-calls weed (docs/model.md, "A/B runs"); compare a run
+# with v2 by `scripts/compare_checkpoints.py` (with --bias-fit-data for the weed-logit offset) before exporting.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-runs/v3}

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from mission.items import GLOBAL_FRAMES, wire_fields
 from sitl_bridge.dialect import mavlink
 
 KNOWN_TYPES = (
@@ -92,15 +93,6 @@ MISSION_FRAME_COMMANDS = frozenset(
     }
 )
 
-# Frames whose x / y are latitude / longitude.
-GLOBAL_FRAMES = (
-    mavlink.MAV_FRAME_GLOBAL,
-    mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT,
-    mavlink.MAV_FRAME_GLOBAL_INT,
-    mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT,
-    mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT,
-    mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT_INT,
-)
 TERRAIN_FRAMES = (mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT, mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT_INT)
 
 
@@ -131,21 +123,7 @@ class MissionItem:
         return self.y / 1e7
 
     def fields(self) -> dict:
-        return {
-            "seq": self.seq,
-            "frame": self.frame,
-            "command": self.command,
-            "current": self.current,
-            "autocontinue": self.autocontinue,
-            "param1": self.param1,
-            "param2": self.param2,
-            "param3": self.param3,
-            "param4": self.param4,
-            "x": self.x,
-            "y": self.y,
-            "z": self.z,
-            "mission_type": self.mission_type,
-        }
+        return dict(wire_fields(self), mission_type=self.mission_type)
 
 
 @dataclass(frozen=True)
@@ -172,25 +150,11 @@ def int_param(value: float, default: int) -> int:
 
 def item_from_message(msg, mission_type: int) -> MissionItem:
     """A MISSION_ITEM_INT, or a legacy float MISSION_ITEM converted to the int encoding."""
+    fields = wire_fields(msg)
     if msg.get_type() == "MISSION_ITEM":
-        x, y = int(round(msg.x * 1e7)), int(round(msg.y * 1e7))
-    else:
-        x, y = int(msg.x), int(msg.y)
-    return MissionItem(
-        seq=int(msg.seq),
-        frame=int(msg.frame),
-        command=int(msg.command),
-        current=int(msg.current),
-        autocontinue=int(msg.autocontinue),
-        param1=_finite(msg.param1),
-        param2=_finite(msg.param2),
-        param3=_finite(msg.param3),
-        param4=_finite(msg.param4),
-        x=x,
-        y=y,
-        z=float(msg.z),
-        mission_type=mission_type,
-    )
+        fields["x"], fields["y"] = round(msg.x * 1e7), round(msg.y * 1e7)
+    params = {name: _finite(fields[name]) for name in ("param1", "param2", "param3", "param4")}
+    return MissionItem(**(fields | params), mission_type=mission_type)
 
 
 def unsupported(item: MissionItem) -> int | None:

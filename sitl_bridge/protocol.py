@@ -27,6 +27,7 @@ log = logging.getLogger(__name__)
 FORCE_MAGIC = 21196  # COMPONENT_ARM_DISARM param2 that forces it (common.xml names the value, no enum)
 MANUAL_MODES = (FlightMode.MANUAL, FlightMode.ALTCTL, FlightMode.POSCTL)
 REACHED_REPEATS = 10
+MAX_INTERVAL_US = 2**31 - 1  # MESSAGE_INTERVAL.interval_us is an int32
 REACHED_REPEAT_S = 0.1  # wall-clock period of the repeats (PX4's mission manager slow rate)
 STATE_BURST = (
     "HEARTBEAT",
@@ -321,6 +322,10 @@ class AutopilotProtocol:
             if name is None or name == "AUTOPILOT_VERSION":
                 return unsupported
             interval_us = p[1]
+            if not math.isfinite(interval_us) or interval_us > MAX_INTERVAL_US:
+                return (
+                    mavlink.MAV_RESULT_DENIED
+                )  # MESSAGE_INTERVAL reports it as an int32 (found by the fuzz)
             if interval_us == 0:
                 self.intervals[name] = DEFAULT_STREAMS_S.get(name, 0.0)
             elif interval_us < 0:

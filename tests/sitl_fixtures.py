@@ -1,4 +1,5 @@
-"""Small field folders and helpers for the SITL bridge tests (imported by tests/test_sitl_*.py)."""
+"""Small field folders and helpers for the SITL bridge tests (imported by tests/test_sitl_*.py and the
+companion's flights against the bridge)."""
 
 from __future__ import annotations
 
@@ -7,9 +8,17 @@ import random
 import select
 import socket
 import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from companion.app import FlyConfig
+    from sitl_bridge.bridge import Bridge
 
 ORIGIN = (50.6146, 9.0)  # on UTM zone 32's central meridian: grid north = true north there
 
@@ -117,6 +126,64 @@ def write_field(
     }
     (folder / "field.geojson").write_text(json.dumps(outline))
     return folder
+
+
+# ------------------------------------------------------------------------- a lockstep bridge and its companion
+
+
+@dataclass(frozen=True)
+class LockstepSitl:
+    """A started lockstep bridge on free local ports: the companion's MAVLink and camera links and, where
+    asked for, a GCS link."""
+
+    bridge: Bridge
+    mavlink_port: int
+    camera_port: int
+    gcs_port: int | None
+
+    @property
+    def connect_url(self) -> str:
+        return f"udpin://127.0.0.1:{self.mavlink_port}"
+
+    @property
+    def camera_url(self) -> str:
+        return f"tcp://127.0.0.1:{self.camera_port}"
+
+    def fly_config(self, **fields) -> FlyConfig:
+        """The companion's configuration for a flight against this bridge: it starts at once, no progress."""
+        from companion.app import FlyConfig
+
+        return FlyConfig(
+            connect=self.connect_url, camera=self.camera_url, auto_start=True, progress=False, **fields
+        )
+
+
+@contextmanager
+def lockstep_sitl(
+    field_dir: Path, *, gcs: bool = False, signing_key_file: Path | None = None
+) -> Iterator[LockstepSitl]:
+    """A lockstep bridge over `field_dir` (with a GCS link if `gcs`), stopped on the way out."""
+    from sitl_bridge.bridge import Bridge, BridgeConfig
+    from sitl_bridge.clock import ClockMode
+
+    mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
+    gcs_port = free_port() if gcs else None
+    bridge = Bridge(
+        BridgeConfig(
+            field_dir=field_dir,
+            mavlink_url=f"udpout://127.0.0.1:{mavlink_port}",
+            camera_url=f"tcp://127.0.0.1:{camera_port}",
+            gcs_url=f"udpout://127.0.0.1:{gcs_port}" if gcs_port else None,
+            clock=ClockMode.LOCKSTEP,
+            lockstep_timeout_s=10.0,
+            signing_key_file=signing_key_file,
+        )
+    )
+    bridge.start()
+    try:
+        yield LockstepSitl(bridge, mavlink_port, camera_port, gcs_port)
+    finally:
+        bridge.stop()
 
 
 # ------------------------------------------------------------------------------------------- a pymavlink GCS

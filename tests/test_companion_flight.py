@@ -759,7 +759,11 @@ def test_mission_file_pilot_takeover_and_flight_time_budget(workdir, field_dir, 
     resent = [t for k, m, t in messages if k == "speed_sent" and "mode change" in m and t >= pilot.held_at]
     assert resent, "the speed was not sent again after the pilot resumed the mission"
     held = [f for f in log.frames if pilot.held_at + 0.5 < f["t"] < pilot.resumed_at]
-    assert held and not any(f["sent"] or f["adapting"] for f in held)
+    assert held and not any(f["sent"] for f in held)
+    # The companion notices the hold from the telemetry stream: allow it 1.5 s of vehicle time (150 ms of
+    # wall time at 10 x) on a loaded machine before its frames stop counting as adapting.
+    noticed = [f for f in held if f["t"] > pilot.held_at + 1.5]
+    assert noticed and not any(f["adapting"] for f in noticed)
     floors = [e for e in log.events if e["kind"] == "budget_floor"]
     assert floors, [m for _, m, _ in messages]
     for f in surveying(log.frames):

@@ -260,3 +260,16 @@ def test_rc_loss_failsafe_stops_the_adaptation_and_the_companion_commands_nothin
     assert result.outcome.startswith(
         "the vehicle returned and landed before the mission's end (autopilot failsafe:"
     )
+
+
+@pytest.mark.parametrize("px4", ["1.14", "1.15", "main"])
+def test_an_ordinary_survey_completes_on_every_px4_profile(workdir, field_dir, model, px4):
+    """The companion's ordinary flight (the planned survey ending in RTL, no fault) on each PX4 behaviour
+    profile: adapts from the first waypoint, commands speeds, and ends with the vehicle landed, no guard
+    firing."""
+    result, log = fly_against_bridge(workdir, field_dir, model, f"ordinary-{px4}", px4=px4)
+    assert (result.exit_code, result.outcome) == (EXIT_OK, "mission complete"), result.outcome
+    found = kinds(log)
+    assert "survey" in found and "mission_finished" in found and "speed_sent" in found
+    assert not {"stall", "failsafe", "battery", "command_withheld"} & set(found), found
+    assert any(f["adapting"] for f in log.frames)

@@ -12,7 +12,6 @@ import os
 import queue
 import re
 import shutil
-import socket
 import subprocess
 import sys
 import threading
@@ -21,9 +20,9 @@ from pathlib import Path
 
 import pytest
 from cli_fixtures import run_cli
-from sitl_fixtures import free_port
+from sitl_fixtures import lockstep_sitl
 
-from companion.app import EXIT_OK, FlyConfig, fly
+from companion.app import EXIT_OK, fly
 from companion.flight_log import read_flight_log
 from ground_tools.training.export import write_excess_green_model
 
@@ -54,24 +53,6 @@ def waypoints(workdir, field_dir) -> Path:
     done = run_cli("plan", str(field_dir), "--out", str(out), "--nominal-speed", str(NOMINAL))
     assert done.returncode == 0, done.stderr
     return out
-
-
-def start_bridge(field_dir: Path, *, mavlink_port: int, camera_port: int, gcs_port: int | None = None):
-    from sitl_bridge.bridge import Bridge, BridgeConfig
-    from sitl_bridge.clock import ClockMode
-
-    bridge = Bridge(
-        BridgeConfig(
-            field_dir=field_dir,
-            mavlink_url=f"udpout://127.0.0.1:{mavlink_port}",
-            camera_url=f"tcp://127.0.0.1:{camera_port}",
-            gcs_url=f"udpout://127.0.0.1:{gcs_port}" if gcs_port else None,
-            clock=ClockMode.LOCKSTEP,
-            lockstep_timeout_s=10.0,
-        )
-    )
-    bridge.start()
-    return bridge
 
 
 class MavProxy:
@@ -137,52 +118,44 @@ def gcs_flight(workdir, field_dir, model, waypoints):
     """MAVProxy uploads the survey, the companion flies it with --mission-from-vehicle, MAVProxy watches."""
     if MAVPROXY is None:
         pytest.fail("mavproxy.py is not installed: `pip install -e .[dev]` installs MAVProxy")
-    mavlink_port, camera_port, gcs_port = free_port(), free_port(socket.SOCK_STREAM), free_port()
-    bridge = start_bridge(field_dir, mavlink_port=mavlink_port, camera_port=camera_port, gcs_port=gcs_port)
-    proxy_dir = workdir / "mavproxy"
-    proxy_dir.mkdir()
-    mavproxy = MavProxy(gcs_port, proxy_dir)
-    watching = threading.Event()
-    try:
-        mavproxy.wait_for(r"Detected vehicle 1:1", 60)
-        mavproxy.send(f"wp load {waypoints}")
-        sent = int(mavproxy.wait_for(r"Sent all (\d+) waypoints", 30).group(1))
-        mavproxy.wait_for(r"MISSION_ACK: TYPE_MISSION: ACCEPTED", 10)
-        commits_before = len(bridge.protocol.missions.events)
-        mission_on_vehicle = list(bridge.protocol.missions.mission)
+    with lockstep_sitl(field_dir, gcs=True) as sitl:
+        proxy_dir = workdir / "mavproxy"
+        proxy_dir.mkdir()
+        mavproxy = MavProxy(sitl.gcs_port, proxy_dir)
+        watching = threading.Event()
+        missions = sitl.bridge.protocol.missions
+        try:
+            mavproxy.wait_for(r"Detected vehicle 1:1", 60)
+            mavproxy.send(f"wp load {waypoints}")
+            sent = int(mavproxy.wait_for(r"Sent all (\d+) waypoints", 30).group(1))
+            mavproxy.wait_for(r"MISSION_ACK: TYPE_MISSION: ACCEPTED", 10)
+            commits_before = len(missions.events)
+            mission_on_vehicle = list(missions.mission)
 
-        def ask_speed() -> None:  # MAVProxy prints the latest VFR_HUD when asked, as a crew would
-            while not watching.wait(1.0):
-                mavproxy.send("status VFR_HUD")
+            def ask_speed() -> None:  # MAVProxy prints the latest VFR_HUD when asked, as a crew would
+                while not watching.wait(1.0):
+                    mavproxy.send("status VFR_HUD")
 
-        threading.Thread(target=ask_speed, daemon=True).start()
-        config = FlyConfig(
-            connect=f"udpin://127.0.0.1:{mavlink_port}",
-            camera=f"tcp://127.0.0.1:{camera_port}",
-            mission_from_vehicle=True,
-            model=model,
-            log_dir=workdir / "flight",
-            auto_start=True,
-            nominal=NOMINAL,
-            progress=False,
-        )
-        result = asyncio.run(asyncio.wait_for(fly(config), 240))
-        watching.set()
-        time.sleep(1.0)  # MAVProxy's last lines
-        return {
-            "result": result,
-            "log": read_flight_log(workdir / "flight"),
-            "sent": sent,
-            "commits": len(bridge.protocol.missions.events) - commits_before,
-            "mission_before": mission_on_vehicle,
-            "mission_after": list(bridge.protocol.missions.mission),
-            "mavproxy": list(mavproxy.lines),
-        }
-    finally:
-        watching.set()
-        mavproxy.close()
-        (proxy_dir / "output.txt").write_text("\n".join(mavproxy.lines) + "\n")  # a post-mortem
-        bridge.stop()
+            threading.Thread(target=ask_speed, daemon=True).start()
+            config = sitl.fly_config(
+                mission_from_vehicle=True, model=model, log_dir=workdir / "flight", nominal=NOMINAL
+            )
+            result = asyncio.run(asyncio.wait_for(fly(config), 240))
+            watching.set()
+            time.sleep(1.0)  # MAVProxy's last lines
+            return {
+                "result": result,
+                "log": read_flight_log(workdir / "flight"),
+                "sent": sent,
+                "commits": len(missions.events) - commits_before,
+                "mission_before": mission_on_vehicle,
+                "mission_after": list(missions.mission),
+                "mavproxy": list(mavproxy.lines),
+            }
+        finally:
+            watching.set()
+            mavproxy.close()
+            (proxy_dir / "output.txt").write_text("\n".join(mavproxy.lines) + "\n")  # a post-mortem
 
 
 # --- the home row, recognised (pure) ------------------------------------------------------------------------
@@ -299,17 +272,15 @@ def test_mavproxy_watches_mode_mission_progress_and_speed(gcs_flight):
 
 @pytest.mark.slow
 def test_a_vehicle_without_a_mission_is_a_one_line_error(workdir, field_dir, model, tmp_path):
-    mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
-    bridge = start_bridge(field_dir, mavlink_port=mavlink_port, camera_port=camera_port)
     log_dir = tmp_path / "log"
-    try:
+    with lockstep_sitl(field_dir) as sitl:
         done = run_cli(
             "fly",
             "--mission-from-vehicle",
             "--connect",
-            f"udpin://127.0.0.1:{mavlink_port}",
+            sitl.connect_url,
             "--camera",
-            f"tcp://127.0.0.1:{camera_port}",
+            sitl.camera_url,
             "--model",
             str(model),
             "--log",
@@ -317,8 +288,6 @@ def test_a_vehicle_without_a_mission_is_a_one_line_error(workdir, field_dir, mod
             "--no-progress",
             timeout=120,
         )
-    finally:
-        bridge.stop()
     assert done.returncode == 2, done.stderr
     lines = done.stderr.strip().splitlines()
     assert "holds no mission" in lines[-1] and "Traceback" not in done.stderr, done.stderr

@@ -17,9 +17,9 @@ from pathlib import Path
 
 import pytest
 from cli_fixtures import run_cli
-from sitl_fixtures import Gcs, free_port
+from sitl_fixtures import Gcs, free_port, lockstep_sitl
 
-from companion.app import EXIT_OK, FlyConfig, fly
+from companion.app import EXIT_OK, fly
 from companion.flight_log import read_flight_log
 from companion.signing import SigningKeyError, load_signing_key, mavutil_address, parse_signing_key
 from ground_tools.training.export import write_excess_green_model
@@ -154,27 +154,12 @@ class Spoofer(threading.Thread):
 def signed_flight(workdir, field_dir, model):
     from pymavlink.dialects.v20 import common as mavlink
 
-    from sitl_bridge.bridge import Bridge, BridgeConfig
-    from sitl_bridge.clock import ClockMode
-
     key_file = workdir / "link.key"
     key_file.write_text("a5" * 32 + "\n")
-    mavlink_port, camera_port, gcs_port = free_port(), free_port(socket.SOCK_STREAM), free_port()
-    bridge = Bridge(
-        BridgeConfig(
-            field_dir=field_dir,
-            mavlink_url=f"udpout://127.0.0.1:{mavlink_port}",
-            camera_url=f"tcp://127.0.0.1:{camera_port}",
-            gcs_url=f"udpout://127.0.0.1:{gcs_port}",
-            clock=ClockMode.LOCKSTEP,
-            lockstep_timeout_s=10.0,
-            signing_key_file=key_file,
-        )
-    )
-    bridge.start()
-    try:
+    with lockstep_sitl(field_dir, gcs=True, signing_key_file=key_file) as sitl:
+        bridge = sitl.bridge
         # the control: the same command, signed with the right key, is answered; unsigned, it is not
-        trusted = Gcs(gcs_port, source_system=77, signing_key=load_signing_key(key_file))
+        trusted = Gcs(sitl.gcs_port, source_system=77, signing_key=load_signing_key(key_file))
         trusted.wait_heartbeat()
         trusted_ack = trusted.command(
             mavlink.MAV_CMD_REQUEST_MESSAGE, mavlink.MAVLINK_MSG_ID_AUTOPILOT_VERSION
@@ -182,18 +167,10 @@ def signed_flight(workdir, field_dir, model):
         trusted.close()
         gcs_link = bridge.protocol.links[1]
         rejected_before = gcs_link.rejected_count
-        spoofer = Spoofer(gcs_port, bridge.protocol.navigator)
+        spoofer = Spoofer(sitl.gcs_port, bridge.protocol.navigator)
         spoofer.start()
-        config = FlyConfig(
-            connect=f"udpin://127.0.0.1:{mavlink_port}",
-            camera=f"tcp://127.0.0.1:{camera_port}",
-            field=field_dir,
-            model=model,
-            log_dir=workdir / "flight",
-            auto_start=True,
-            nominal=NOMINAL,
-            progress=False,
-            signing_key=key_file,
+        config = sitl.fly_config(
+            field=field_dir, model=model, log_dir=workdir / "flight", nominal=NOMINAL, signing_key=key_file
         )
         try:
             result = asyncio.run(asyncio.wait_for(fly(config), 240))
@@ -208,8 +185,6 @@ def signed_flight(workdir, field_dir, model):
             "rejected": gcs_link.rejected_count - rejected_before,
             "companion_link": bridge.protocol.links[0],
         }
-    finally:
-        bridge.stop()
 
 
 @pytest.mark.slow

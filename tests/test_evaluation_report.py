@@ -213,3 +213,68 @@ def test_gps_noise_reaches_every_simulated_vehicle_with_a_seed_per_field(tmp_pat
     assert noisy[noisy.index("--seed") + 1] == str(gnss_seed("weedmap-001"))
     assert "--gps-noise" not in sitl_command(0.0)  # the default: exact geotags, the bridge's own default
     assert gnss_seed("weedmap-001") == gnss_seed("weedmap-001") != gnss_seed("weedmap-002")
+
+
+def test_the_report_draws_the_comparison_from_the_kept_maps_and_scores_no_mosaic_again(
+    tmp_path, monkeypatch, caplog
+):
+    """The scoring stage keeps each compared flight's display maps; the report draws its SSIM and path
+    figures from them without scoring (so segmenting) any mosaic again. A run folder from before they were
+    kept falls back to scoring the mosaics, with one log line, and draws the very same figures."""
+    import logging
+
+    from ground_fixtures import GreennessSegmenter, open_field, write_flight
+
+    import ground_tools.scoring as scoring
+    from overfomo.evaluation.paths import EvalPaths
+    from overfomo.evaluation.runner import run_evaluation
+    from overfomo.evaluation.specs import EvalConfig
+
+    class CountingSegmenter(GreennessSegmenter):
+        def __init__(self):
+            self.calls = 0
+
+        def probabilities(self, rgb):
+            self.calls += 1
+            return super().probabilities(rgb)
+
+    def fly(spec, ctx):
+        return write_flight(ctx.paths.log(spec), open_field(ctx.fields[spec.field]), speed=spec.speed)
+
+    out = tmp_path / "eval"
+    config = EvalConfig(
+        out=out, fields=["synth:5:12x16"], speeds=[3.0, 5.0], q=1.0, methods=["stc-pa"], ideal=False, jobs=1
+    )
+    segmenter = CountingSegmenter()
+    run_evaluation(config, fly=fly, segmenter=segmenter)
+    assert segmenter.calls > 0  # the scoring stage segmented each mosaic once
+    paths = EvalPaths(out)
+    kept = [
+        p.parent.parent.name for p in sorted(paths.out.glob(f"flights/*/*/score/{scoring.DISPLAY_MAPS_FILE}"))
+    ]
+    assert kept == ["stc-pa-3"]  # only the flights the comparison shows (3 m/s, the paper's speed)
+
+    rescored = []
+    real_score_mosaic = scoring.score_mosaic
+
+    def counting_score_mosaic(*args, **kwargs):
+        rescored.append(args[2])  # the segmenter it was given
+        return real_score_mosaic(*args, **kwargs)
+
+    monkeypatch.setattr(scoring, "score_mosaic", counting_score_mosaic)
+    figures = ("ssim_comparison.png", "paths.png")
+    segmenter.calls = 0
+    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report"):
+        report_from_results(out)
+    assert rescored == [] and segmenter.calls == 0
+    assert not [r for r in caplog.records if scoring.DISPLAY_MAPS_FILE in r.getMessage()]
+    drawn = {name: (paths.figures / name).read_bytes() for name in figures}
+
+    # An older run folder, without the kept maps: the mosaic is scored again (not segmented), and logged.
+    next(paths.out.glob(f"flights/*/*/score/{scoring.DISPLAY_MAPS_FILE}")).unlink()
+    caplog.clear()
+    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report"):
+        report_from_results(out)
+    assert rescored == [None]
+    assert len([r for r in caplog.records if scoring.DISPLAY_MAPS_FILE in r.getMessage()]) == 1
+    assert {name: (paths.figures / name).read_bytes() for name in figures} == drawn

@@ -582,3 +582,36 @@ def test_the_page_shows_the_flight_live_in_chromium(tmp_path):
     assert screenshot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and screenshot.stat().st_size > 10_000
     if os.environ.get("LIVE_VIEW_SCREENSHOT"):  # where to keep it (docs/live-view.png is one)
         shutil.copyfile(screenshot, os.environ["LIVE_VIEW_SCREENSHOT"])
+
+
+def test_fly_live_view_serves_pages_a_small_image_made_only_while_one_is_open(tmp_path):
+    import cv2
+
+    from companion.live_view import PAGE_IMAGE_WIDTH_PX, LiveView
+
+    big = np.full((480, 640, 3), (200, 40, 10), np.uint8)
+
+    async def scenario():
+        view = LiveView(LiveViewConfig(host="127.0.0.1", port=free_port(socket.SOCK_STREAM)))
+        await view.start()
+        writer = view.wrap(FlightLogWriter(tmp_path / "log", metadata()))
+        try:
+            await asyncio.to_thread(writer.write_frame, frame_record(0), big)  # nobody watches yet
+            async with aiohttp.ClientSession() as session:
+                async with session.get(f"{view.url}updates") as stream:
+                    await next_sse(stream, "snapshot")
+                    await asyncio.to_thread(writer.write_frame, frame_record(1), big)
+                    assert (await next_sse(stream, "frame"))["seq"] == 1
+                async with session.get(f"{view.url}frame/0") as response:  # the log's own file
+                    assert response.content_type == "image/png"
+                    assert await response.read() == (tmp_path / "log" / "frames" / "000000.png").read_bytes()
+                async with session.get(f"{view.url}frame/1") as response:  # the page's copy
+                    assert response.status == 200 and response.content_type == "image/jpeg"
+                    small = cv2.imdecode(np.frombuffer(await response.read(), np.uint8), cv2.IMREAD_COLOR)
+            assert small.shape == (PAGE_IMAGE_WIDTH_PX * 3 // 4, PAGE_IMAGE_WIDTH_PX, 3)
+            assert np.abs(small[..., ::-1].astype(int) - (200, 40, 10)).max() <= 8  # RGB kept, not swapped
+        finally:
+            await view.stop()
+            writer.close()
+
+    asyncio.run(scenario())

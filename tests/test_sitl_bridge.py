@@ -332,6 +332,16 @@ def test_parameters_list_read_and_set_on_a_second_gcs_link(field_dir):
         assert gcs.command(mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, gpi, 50_000).result == 0
         gcs.mav.command_long_send(1, 1, mavlink.MAV_CMD_GET_MESSAGE_INTERVAL, 0, gpi, 0, 0, 0, 0, 0, 0)
         assert gcs.wait("MESSAGE_INTERVAL", 2, lambda m: m.message_id == gpi).interval_us == 50_000
+        for hostile in (
+            3.4e38,
+            math.inf,
+            2**31,
+        ):  # beyond MESSAGE_INTERVAL's int32: refused, the old one kept
+            assert gcs.command(mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, gpi, hostile).result == (
+                mavlink.MAV_RESULT_DENIED
+            )
+        gcs.mav.command_long_send(1, 1, mavlink.MAV_CMD_GET_MESSAGE_INTERVAL, 0, gpi, 0, 0, 0, 0, 0, 0)
+        assert gcs.wait("MESSAGE_INTERVAL", 2, lambda m: m.message_id == gpi).interval_us == 50_000
         assert (
             gcs.command(mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, 9999, 50_000).result
             == mavlink.MAV_RESULT_UNSUPPORTED

@@ -4,7 +4,8 @@ OUT/fields/NAME/                     synthetic fields (generated once, for `synt
 OUT/plans/NAME/survey-S.plan         the coverage path, one per field and nominal speed
 OUT/laws/calibrated-S.toml           law files from `overfomo calibrate-law`, one per nominal speed
 OUT/flights/NAME/METHOD-S/log/       the flight log (written through log.partial/)
-OUT/flights/NAME/METHOD-S/score/     mosaic.tif, score.json (the flight's result), figures/
+OUT/flights/NAME/METHOD-S/score/     mosaic.tif, score.json (the flight's result), figures/, and for the
+                                     flights the SSIM comparison shows, display_maps.npz (its inputs)
 OUT/flights/NAME/METHOD-S/failed.json  why the last try failed (removed on success)
 OUT/results.csv, results.json        every flight's row
 OUT/figures/, report.md, report.html the evaluation's figures and report

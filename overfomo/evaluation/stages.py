@@ -249,6 +249,12 @@ def gnss_seed(field_name: str) -> int:
     return zlib.crc32(field_name.encode()) & 0x7FFFFFFF
 
 
+def comparison_speed(speeds, target: float) -> float:
+    """The nominal speed whose flights the report's SSIM and path comparison shows: the one nearest the
+    paper's comparison speed (the lower of two as near)."""
+    return min(sorted(set(speeds)), key=lambda speed: abs(speed - target))
+
+
 def flight_stage(spec: FlightSpec, ctx: EvalContext) -> FlightResult:
     """One flight through all its stages; skips a stage whose output exists."""
     paths = ctx.paths
@@ -268,6 +274,9 @@ def flight_stage(spec: FlightSpec, ctx: EvalContext) -> FlightResult:
             out_dir=paths.score(spec),
             model=ctx.config.model,
             figures=ctx.config.flight_figures,
+            # the maps the report's comparison figures draw, kept for the flights they may show
+            display_maps=not spec.ideal
+            and spec.speed == comparison_speed(ctx.config.speeds, ctx.config.ssim_speed),
             title=f"{spec.field}: {spec.key}",
         ),
         segmenter=ctx.segmenter,
