@@ -50,26 +50,30 @@ def plot_iou_vs_speed(rows: Sequence[Mapping], path: Path) -> Path:
             style = _style(method)
             ax.plot(speeds, mean, marker="o", **style)
             ax.fill_between(speeds, mean - std, mean + std, color=style["color"], alpha=0.2)
-        ideal = [
-            r[f"iou_{cls}"] for r in rows if r.get("ideal") and isinstance(r.get(f"iou_{cls}"), int | float)
-        ]
-        if ideal:
-            ideal_speed = next(float(r["speed"]) for r in rows if r.get("ideal"))
-            ax.plot(
-                [ideal_speed],
-                [np.mean(ideal)],
-                marker="*",
-                markersize=15,
-                color="black",
-                linestyle="none",
-                label=f"ideal: STC-PA {ideal_speed:g} m/s, no blur",
-            )
+        _plot_ideal(ax, rows, f"iou_{cls}", "ideal: STC-PA {speed:g} m/s, no blur")
         ax.set_ylabel(f"IoU {cls}")
         ax.grid(alpha=0.3)
         legend_if_any(ax)
     axes[-1].set_xlabel("nominal speed (m/s)")
     fig.suptitle("IoU of the rebuilt orthomosaic (mean and std over fields)")
     return save_figure(fig, path)
+
+
+def _plot_ideal(ax, rows: Sequence[Mapping], column: str, label: str) -> None:
+    """The ideal flight's mean `column` over fields as a black star at its speed; `label` may name {speed}."""
+    ideal = [r[column] for r in rows if r.get("ideal") and isinstance(r.get(column), int | float)]
+    if not ideal:
+        return
+    ideal_speed = next(float(r["speed"]) for r in rows if r.get("ideal"))
+    ax.plot(
+        [ideal_speed],
+        [np.mean(ideal)],
+        marker="*",
+        markersize=15,
+        color="black",
+        linestyle="none",
+        label=label.format(speed=ideal_speed),
+    )
 
 
 def plot_flight_time(rows: Sequence[Mapping], path: Path) -> Path:
@@ -81,20 +85,7 @@ def plot_flight_time(rows: Sequence[Mapping], path: Path) -> Path:
         std = np.array([v[1] for v in by_speed.values()])
         style = _style(method)
         ax.errorbar(speeds, mean, yerr=std, marker="o", capsize=3, **style)
-    ideal = [
-        r["flight_time_s"] for r in rows if r.get("ideal") and isinstance(r.get("flight_time_s"), int | float)
-    ]
-    if ideal:
-        ideal_speed = next(float(r["speed"]) for r in rows if r.get("ideal"))
-        ax.plot(
-            [ideal_speed],
-            [np.mean(ideal)],
-            marker="*",
-            markersize=15,
-            color="black",
-            linestyle="none",
-            label="ideal",
-        )
+    _plot_ideal(ax, rows, "flight_time_s", "ideal")
     ax.set_xlabel("nominal speed (m/s)")
     ax.set_ylabel("flight time (s)")
     ax.grid(alpha=0.3)
