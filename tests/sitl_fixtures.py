@@ -160,11 +160,20 @@ class LockstepSitl:
 
 @contextmanager
 def lockstep_sitl(
-    field_dir: Path, *, gcs: bool = False, signing_key_file: Path | None = None
+    field_dir: Path,
+    *,
+    gcs: bool = False,
+    signing_key_file: Path | None = None,
+    px4: str = "main",
+    faults: tuple[str, ...] = (),
+    params: dict[str, float] | None = None,
 ) -> Iterator[LockstepSitl]:
-    """A lockstep bridge over `field_dir` (with a GCS link if `gcs`), stopped on the way out."""
+    """A lockstep bridge over `field_dir` (with a GCS link if `gcs`; PX4 profile `px4`, `--fault` specs and
+    parameter overrides as the sitl command takes them), stopped on the way out."""
     from sitl_bridge.bridge import Bridge, BridgeConfig
     from sitl_bridge.clock import ClockMode
+    from sitl_bridge.faults import parse_fault
+    from sitl_bridge.px4_profile import parse_px4_version
 
     mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
     gcs_port = free_port() if gcs else None
@@ -177,6 +186,9 @@ def lockstep_sitl(
             clock=ClockMode.LOCKSTEP,
             lockstep_timeout_s=10.0,
             signing_key_file=signing_key_file,
+            px4=parse_px4_version(px4),
+            faults=tuple(parse_fault(f) for f in faults),
+            params=params or {},
         )
     )
     bridge.start()

@@ -17,13 +17,12 @@ flying (the start-up, loading the model and connecting, takes the most).
 from __future__ import annotations
 
 import asyncio
-import socket
 from pathlib import Path
 
 import pytest
-from sitl_fixtures import free_port
+from sitl_fixtures import lockstep_sitl
 
-from companion.app import EXIT_ABORTED, EXIT_OK, FlyConfig, fly
+from companion.app import EXIT_ABORTED, EXIT_OK, fly
 from companion.flight_log import read_flight_log
 from companion.guards import GuardConfig
 from ground_tools.training.export import write_excess_green_model
@@ -65,43 +64,18 @@ def fly_against_bridge(
     timeout_s: float = 150.0,
 ):
     """One flight of the real companion against the real bridge (lockstep, in a thread of this process)."""
-    from sitl_bridge.bridge import Bridge, BridgeConfig
-    from sitl_bridge.clock import ClockMode
-    from sitl_bridge.faults import parse_fault
-    from sitl_bridge.px4_profile import parse_px4_version
-
-    mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
-    bridge = Bridge(
-        BridgeConfig(
-            field_dir=field_dir,
-            mavlink_url=f"udpout://127.0.0.1:{mavlink_port}",
-            camera_url=f"tcp://127.0.0.1:{camera_port}",
-            clock=ClockMode.LOCKSTEP,
-            lockstep_timeout_s=10.0,
-            px4=parse_px4_version(px4),
-            faults=tuple(parse_fault(f) for f in faults),
-            params=params or {},
-        )
-    )
-    bridge.start()
     log_dir = workdir / name
-    config = FlyConfig(
-        connect=f"udpin://127.0.0.1:{mavlink_port}",
-        camera=f"tcp://127.0.0.1:{camera_port}",
-        field=None if mission is not None else field_dir,
-        mission=mission,
-        model=model,
-        log_dir=log_dir,
-        auto_start=True,
-        nominal=NOMINAL,
-        progress=False,
-        end_timeout_s=60.0,
-        guards=guards or GuardConfig(),
-    )
-    try:
+    with lockstep_sitl(field_dir, px4=px4, faults=faults, params=params) as sitl:
+        config = sitl.fly_config(
+            field=None if mission is not None else field_dir,
+            mission=mission,
+            model=model,
+            log_dir=log_dir,
+            nominal=NOMINAL,
+            end_timeout_s=60.0,
+            guards=guards or GuardConfig(),
+        )
         result = asyncio.run(asyncio.wait_for(fly(config), timeout_s))
-    finally:
-        bridge.stop()
     log = read_flight_log(log_dir)
     assert log.problems == [], log.problems  # readable, whole
     return result, log
