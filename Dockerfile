@@ -38,8 +38,9 @@ COPY companion ./companion
 COPY sitl_bridge ./sitl_bridge
 COPY ground_tools ./ground_tools
 COPY deploy/trim-onboard-lib.sh /usr/local/bin/
-# The onboard install only (no simulator, ground tools or training stack). openvino runs the shipped int8 model
-# (`overfomo fly --backend openvino-int8`); nncf, which makes it, stays out. The model's .pt is for torch, which
+# The onboard install only (no simulator, ground tools or training stack). openvino runs the shipped model (bf16
+# on AMX, else fp32; an int8 twin where the model has one, `overfomo fly --backend openvino-int8`); nncf, which
+# makes int8 twins, stays out. The model's .pt is for torch, which
 # the image does not have. deploy/trim-onboard-lib.sh then deletes what the onboard commands never load.
 ENV PYTHONPATH=/opt/overfomo/lib
 RUN python -m pip install --target /opt/overfomo/lib ".[onboard]" "openvino>=2024.0" \

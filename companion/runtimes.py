@@ -18,6 +18,7 @@ normalised input nor the 3 x H x W logits pass through numpy on the way to cr an
 from __future__ import annotations
 
 import logging
+import threading
 from pathlib import Path
 from typing import ClassVar
 
@@ -133,6 +134,9 @@ class OpenVinoRunner(Runner):
                 "truncated: re-export it (or re-run `overfomo train --quantize` for NAME.int8.xml)"
             ) from None
         self._requests: dict[tuple, object] = {}
+        # An infer request serves one caller at a time ("Infer Request is busy" otherwise), and the ground
+        # tools score two flights at once from one segmenter (`overfomo evaluate --jobs 2`).
+        self._lock = threading.Lock()
 
     @classmethod
     def model_file(cls, model: Path, info: ModelInfo) -> Path:
@@ -140,14 +144,16 @@ class OpenVinoRunner(Runner):
         return model
 
     def logits(self, batch: np.ndarray) -> np.ndarray:
-        request = self._request_for("logits", tuple(batch.shape))
-        request.infer({0: batch})
-        return np.array(request.get_output_tensor(0).data)  # a copy: the next infer reuses the buffer
+        with self._lock:
+            request = self._request_for("logits", tuple(batch.shape))
+            request.infer({0: batch})
+            return np.array(request.get_output_tensor(0).data)  # a copy: the next infer reuses the buffer
 
     def signed_top(self, image: np.ndarray) -> np.ndarray:
-        request = self._request_for("signed_top", (1, *image.shape))
-        request.infer({0: np.ascontiguousarray(image[None])})
-        return np.array(request.get_output_tensor(0).data[0])
+        with self._lock:
+            request = self._request_for("signed_top", (1, *image.shape))
+            request.infer({0: np.ascontiguousarray(image[None])})
+            return np.array(request.get_output_tensor(0).data[0])
 
     @property
     def compiled_shapes(self) -> list[tuple[int, ...]]:
@@ -206,6 +212,17 @@ class OpenVinoRunner(Runner):
         logits.get_tensor().set_names(set())
         signed.output(0).get_tensor().set_names({"signed_top"})
         return ov.Model([ops.result(signed)], model.get_parameters(), "signed_top")
+
+
+class OpenVinoFp32Runner(OpenVinoRunner):
+    """NAME.onnx in OpenVINO at fp32 on every CPU, bf16 or not: the ground tools' reference segmentation (the
+    same labels as onnxruntime to float rounding on any host, about twice as fast on this project's CPUs)."""
+
+    name = "openvino-fp32"
+
+    def __init__(self, model: Path, info: ModelInfo, *, threads: int | None = None) -> None:
+        super().__init__(model, info, threads=threads, properties={"INFERENCE_PRECISION_HINT": "f32"})
+        self.precision = "f32"
 
 
 class OpenVinoInt8Runner(OpenVinoRunner):
@@ -269,7 +286,14 @@ class TorchRunner(Runner):
 
 
 BACKENDS: dict[str, type[Runner]] = {
-    runner.name: runner for runner in (OnnxRuntimeRunner, OpenVinoRunner, OpenVinoInt8Runner, TorchRunner)
+    runner.name: runner
+    for runner in (
+        OnnxRuntimeRunner,
+        OpenVinoRunner,
+        OpenVinoFp32Runner,
+        OpenVinoInt8Runner,
+        TorchRunner,
+    )
 }
 
 

@@ -5,6 +5,7 @@ ground_tools.score_grid; the segmentation ground_tools.tiled_segmentation.
 
 from __future__ import annotations
 
+import importlib.util
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -25,9 +26,13 @@ from mission.files import write_json_atomic
 from mission.progress import ProgressCallback, no_progress
 
 RESULT_FILE = "score.json"
-# Scores are compared across flights and hosts, so the model runs as the fp32 reference wherever OpenVINO is
-# installed or not (flying takes the fastest backend; its cr / cl agree within 0.01, see docs/model.md).
-SCORING_BACKEND = "onnxruntime"
+
+
+def scoring_backend() -> str:
+    """Scores are compared across flights and hosts, so the model runs in fp32 (bf16 or int8 would move IoU
+    by host): OpenVINO at fp32 where it is installed (about twice onnxruntime's speed, the same labels to
+    float rounding), else onnxruntime. Flying takes the fastest backend instead (docs/model.md)."""
+    return "openvino-fp32" if importlib.util.find_spec("openvino") is not None else "onnxruntime"
 
 
 def check_model_exists(model: Path | None) -> None:
@@ -92,11 +97,13 @@ def run_score(
         raise UserError(f"{source} does not exist")
     check_overlap(mosaic, field_bounds_in(field_rasters, mosaic.grid.crs), field_rasters)
     if needs_model:
-        segmenter = load_segmenter(run.model, SCORING_BACKEND)
+        segmenter = load_segmenter(run.model, scoring_backend())
     result = score_mosaic(mosaic, field_rasters, segmenter, with_ssim=run.ssim, progress=progress)
     problems += result.problems
     summary = dict(result.summary)
     summary["source"] = str(source)
+    if segmenter is not None:
+        summary["segmentation_backend"] = getattr(segmenter, "backend", type(segmenter).__name__)
     summary["mosaic"] = str(mosaic_path)
     if flight is not None:
         summary["flight"] = flight_summary(flight)

@@ -12,6 +12,7 @@ the whole frame.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +23,45 @@ from mission.footprint import frame_to_raster
 from mission.geodesy import WGS84, transformer
 
 VEGETATION = (1, 2)  # crop, weed
+
+
+@dataclass(frozen=True)
+class FieldLabels:
+    """A field folder's label raster as stored (0 background, 1 crop, 2 weed; 255 outside a twin's outline)
+    with its georeference."""
+
+    labels: np.ndarray
+    transform: object  # affine.Affine, rasterio convention
+    crs: str  # WKT
+    source: str
+
+
+def read_field_labels(folder: str | Path) -> FieldLabels:
+    """The labels of a field folder (labels.tif, or labels.png on the orthomosaic's grid). FieldError when
+    the folder has none."""
+    import rasterio
+
+    from mission.field import load_field_dir
+    from mission.labels import read_labels
+
+    loaded = load_field_dir(folder)
+    if loaded.labels is None:
+        raise FieldError(
+            f"{loaded.path} has no labels.tif or labels.png: the ground truth under the frames is read "
+            "from the field's labels"
+        )
+    georeferenced = loaded.labels if loaded.labels.suffix.lower() in (".tif", ".tiff") else loaded.orthomosaic
+    if georeferenced is None:
+        raise FieldError(f"{loaded.labels} needs orthomosaic.tif beside it for its georeference")
+    try:
+        with rasterio.open(georeferenced) as src:
+            if src.crs is None:
+                raise FieldError(f"{georeferenced} has no coordinate reference system")
+            transform, crs, shape = src.transform, src.crs.to_wkt(), (src.height, src.width)
+            labels = src.read(1) if georeferenced == loaded.labels else read_labels(loaded.labels, shape)
+    except rasterio.errors.RasterioError as exc:
+        raise FieldError(f"{georeferenced}: cannot read it: {exc}") from None
+    return FieldLabels(labels=labels, transform=transform, crs=crs, source=str(loaded.labels))
 
 
 class LabelCover:
@@ -52,33 +92,15 @@ class LabelCover:
 
     @classmethod
     def from_field_dir(cls, folder: str | Path, *, camera: CameraModel | None = None) -> LabelCover:
-        """The labels of a field folder (labels.tif, or labels.png on the orthomosaic's grid). FieldError
-        when the folder has none."""
-        import rasterio
-
-        from mission.field import load_field_dir
-        from mission.labels import read_labels
-
-        loaded = load_field_dir(folder)
-        if loaded.labels is None:
-            raise FieldError(
-                f"{loaded.path} has no labels.tif or labels.png: the oracle reads the ground truth "
-                "from the field's labels"
-            )
-        georeferenced = (
-            loaded.labels if loaded.labels.suffix.lower() in (".tif", ".tiff") else loaded.orthomosaic
+        """The labels of a field folder (`read_field_labels`). FieldError when the folder has none."""
+        field_labels = read_field_labels(folder)
+        return cls(
+            np.isin(field_labels.labels, VEGETATION),
+            field_labels.transform,
+            field_labels.crs,
+            camera=camera,
+            source=field_labels.source,
         )
-        if georeferenced is None:
-            raise FieldError(f"{loaded.labels} needs orthomosaic.tif beside it for its georeference")
-        try:
-            with rasterio.open(georeferenced) as src:
-                if src.crs is None:
-                    raise FieldError(f"{georeferenced} has no coordinate reference system")
-                transform, crs, shape = src.transform, src.crs.to_wkt(), (src.height, src.width)
-                labels = src.read(1) if georeferenced == loaded.labels else read_labels(loaded.labels, shape)
-        except rasterio.errors.RasterioError as exc:
-            raise FieldError(f"{georeferenced}: cannot read it: {exc}") from None
-        return cls(np.isin(labels, VEGETATION), transform, crs, camera=camera, source=str(loaded.labels))
 
     def cover(self, lat: float, lon: float, yaw_deg: float, alt_m: float | None = None) -> float | None:
         """The true cr of a frame taken at this pose (None for a pose with no position)."""

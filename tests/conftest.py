@@ -35,3 +35,35 @@ def field(tmp_path_factory):
     from ground_fixtures import synthetic_field
 
     return synthetic_field(tmp_path_factory.mktemp("field") / "synthetic-1", seed=1, size_m=(12.0, 16.0))
+
+
+# --- the companion's flights against the lockstep bridge (test_companion_*.py) --------------------------------
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory, request) -> Path:
+    """A test module's own folder for its flights' logs and mission files: its tests share it, and two
+    modules on one worker never meet in it."""
+    return tmp_path_factory.mktemp(request.path.stem)
+
+
+@pytest.fixture(scope="session")
+def model(tmp_path_factory) -> Path:
+    """The flights' segmentation model: the excess-green ONNX graph (a 1 x 1 convolution), so that flights
+    need neither the trained default model nor torch, and cr / cl still respond to the vegetation."""
+    from ground_tools.training.export import write_excess_green_model
+
+    return write_excess_green_model(tmp_path_factory.mktemp("exg-model") / "exg.onnx")
+
+
+@pytest.fixture(scope="session")
+def field_dir(tmp_path_factory) -> Path:
+    """The flights' field folder, mission.synth's FLIGHT_FIELD_SEED at FLIGHT_FIELD_SIZE (sitl_fixtures says
+    why). Shared by the session (per xdist worker), so read it only."""
+    from sitl_fixtures import FLIGHT_FIELD_SEED, FLIGHT_FIELD_SIZE
+
+    from mission.synth import write_synthetic_field
+
+    return write_synthetic_field(
+        tmp_path_factory.mktemp("flight-field") / "field", seed=FLIGHT_FIELD_SEED, size_m=FLIGHT_FIELD_SIZE
+    )

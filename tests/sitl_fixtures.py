@@ -22,6 +22,14 @@ if TYPE_CHECKING:
 
 ORIGIN = (50.6146, 9.0)  # on UTM zone 32's central meridian: grid north = true north there
 
+# The companion's flights (conftest.py's `field_dir`): a mission.synth field. Seed 15: a lush band at the
+# north end (0-5.5 m) beside a 5.8 m bare band that every survey line crosses in full, so the law (a
+# per-frame integrator of G) has frames enough in each to fall and to rise again. With 12 x 16 m, each band
+# is 3.7-6.9 m, one to three frames per line: seed 7's bare band (11.5-16 m) lies where the lines turn and
+# got two frames, and its sparse band already holds the law at its floor.
+FLIGHT_FIELD_SIZE = (12.0, 16.0)
+FLIGHT_FIELD_SEED = 15
+
 
 def free_port(kind: int = socket.SOCK_DGRAM) -> int:
     with socket.socket(socket.AF_INET, kind) as sock:
@@ -196,6 +204,25 @@ def lockstep_sitl(
         yield LockstepSitl(bridge, mavlink_port, camera_port, gcs_port)
     finally:
         bridge.stop()
+
+
+def bridge_home(field_dir: Path) -> tuple[float, float]:
+    """(lat, lon) of the bridge's default home: the first vertex of the field's outline."""
+    from mission.field import load_field_dir
+
+    lon, lat = load_field_dir(field_dir).field.outline.exterior.coords[0][:2]
+    return lat, lon
+
+
+def planned_survey(field_dir: Path, *, nominal: float):
+    """The survey as the companion plans it from the bridge's home, as a mission.items.Mission."""
+    from mission.field import load_field_dir
+    from mission.items import build_mission
+    from mission.planning import plan_coverage
+
+    field = load_field_dir(field_dir).field
+    home = bridge_home(field_dir)
+    return build_mission(plan_coverage(field, start=home), field, nominal_speed=nominal, home=home)
 
 
 # ------------------------------------------------------------------------------------------- a pymavlink GCS

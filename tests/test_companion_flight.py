@@ -7,7 +7,7 @@ assertions:
   inference that raises; it still finishes, and the log says what happened;
 - the bridge restarting mid-flight; kill -9 of the companion; bad input before take-off.
 
-The segmentation model is a tiny ONNX graph built here (an excess-green threshold, 1x1 convolution), so the
+The segmentation model (conftest.py's `model`) is a tiny ONNX graph, an excess-green threshold, so the
 tests neither need the trained default model nor torch, and cr / cl still respond to the vegetation.
 """
 
@@ -27,45 +27,21 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from sitl_fixtures import LossyUdpRelay, free_port
+from sitl_fixtures import FLIGHT_FIELD_SIZE, LossyUdpRelay, bridge_home, free_port, planned_survey
 
 from companion.app import EXIT_OK, FlyConfig, fly
 from companion.flight_log import read_flight_log
 from companion.speed_law import OverFomoLaw
-from ground_tools.training.export import write_excess_green_model
 from mission.frame_stream import ACK_MAGIC, FRAME_MAGIC, encode_ack
 from mission.geodesy import LocalFrame
 
 REPO = Path(__file__).resolve().parents[1]
-FIELD_SIZE = (12.0, 16.0)
-# Seed 15: a lush band at the north end (0-5.5 m) beside a 5.8 m bare band that every survey line crosses
-# in full, so the law (a per-frame integrator of G) has frames enough in each to fall and to rise again. With
-# 12 x 16 m, each band is 3.7-6.9 m, one to three frames per line: seed 7's bare band (11.5-16 m) lies where
-# the lines turn and got two frames, and its sparse band already holds the law at its floor.
-FIELD_SEED = 15
 NOMINAL = 3.0
 
 pytestmark = pytest.mark.slow  # every test here flies, or starts the bridge and the companion
 
 
-# --- fixtures: model, field, ports, bridge -------------------------------------------------------------------
-
-
-@pytest.fixture(scope="module")
-def workdir(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp("companion-flight")
-
-
-@pytest.fixture(scope="module")
-def model(workdir) -> Path:
-    return write_excess_green_model(workdir / "exg.onnx")
-
-
-@pytest.fixture(scope="module")
-def field_dir(workdir) -> Path:
-    from mission.synth import write_synthetic_field
-
-    return write_synthetic_field(workdir / "field", seed=FIELD_SEED, size_m=FIELD_SIZE)
+# --- the bridge and what stands between it and the companion (workdir, model, field_dir: conftest.py) ---------
 
 
 class SitlBridge:
@@ -670,7 +646,9 @@ def test_a_mission_for_another_place_is_refused_before_take_off(workdir, field_d
     from mission.planning import plan_coverage
     from mission.synth import write_synthetic_field
 
-    elsewhere = write_synthetic_field(tmp_path / "elsewhere", seed=3, size_m=FIELD_SIZE, origin=(48.0, 11.0))
+    elsewhere = write_synthetic_field(
+        tmp_path / "elsewhere", seed=3, size_m=FLIGHT_FIELD_SIZE, origin=(48.0, 11.0)
+    )
     folder = load_field_dir(elsewhere)
     mission_file = write_mission(
         build_mission(plan_coverage(folder.field), folder.field, nominal_speed=NOMINAL),
@@ -711,18 +689,10 @@ def test_mission_file_pilot_takeover_and_flight_time_budget(workdir, field_dir, 
     """A .plan mission file; a pilot who pauses the survey (HOLD) and resumes it; a flight-time budget tight
     enough to raise the speed floor. The speed goes out again after the resume (autopilots reset it), no
     speed goes out while the pilot holds, and every commanded speed respects the floor."""
-    from mission.field import load_field_dir
     from mission.formats import read_mission, write_mission
-    from mission.items import build_mission
-    from mission.planning import plan_coverage
 
-    folder = load_field_dir(field_dir)
-    outline_home = folder.field.outline.exterior.coords[0]  # the bridge's default home: the first vertex
-    home = (outline_home[1], outline_home[0])
-    plan = plan_coverage(folder.field, start=home)
-    mission_file = write_mission(
-        build_mission(plan, folder.field, nominal_speed=NOMINAL, home=home), workdir / "survey.plan"
-    )
+    home = bridge_home(field_dir)
+    mission_file = write_mission(planned_survey(field_dir, nominal=NOMINAL), workdir / "survey.plan")
     items = read_mission(mission_file).items
     # Take-off and climb, the pilot's hold with its stop and restart, then the path at 3.4 m/s: tight
     # enough to raise the floor, loose enough to finish.

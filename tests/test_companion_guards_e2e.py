@@ -10,8 +10,8 @@ per fault, each ending in the documented action with the flight log saying so:
 - RC loss: PX4's failsafe (hold, then RTL, HEARTBEAT MAV_STATE_CRITICAL); the companion stops adapting and
   sends nothing more.
 
-Small field, the tiny excess-green model of test_companion_flight.py, lockstep: each flight takes seconds of
-flying (the start-up, loading the model and connecting, takes the most).
+Small field, the tiny excess-green model (conftest.py's field_dir and model), lockstep: each flight takes
+seconds of flying (the start-up, loading the model and connecting, takes the most).
 """
 
 from __future__ import annotations
@@ -20,34 +20,15 @@ import asyncio
 from pathlib import Path
 
 import pytest
-from sitl_fixtures import lockstep_sitl
+from sitl_fixtures import lockstep_sitl, planned_survey
 
 from companion.app import EXIT_ABORTED, EXIT_OK, fly
 from companion.flight_log import read_flight_log
 from companion.guards import GuardConfig
-from ground_tools.training.export import write_excess_green_model
 
 pytestmark = pytest.mark.slow  # every test here flies
 
-FIELD_SIZE = (12.0, 16.0)
 NOMINAL = 3.0
-
-
-@pytest.fixture(scope="module")
-def workdir(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp("companion-guards")
-
-
-@pytest.fixture(scope="module")
-def model(workdir) -> Path:
-    return write_excess_green_model(workdir / "exg.onnx")
-
-
-@pytest.fixture(scope="module")
-def field_dir(workdir) -> Path:
-    from mission.synth import write_synthetic_field
-
-    return write_synthetic_field(workdir / "field", seed=15, size_m=FIELD_SIZE)
 
 
 def fly_against_bridge(
@@ -113,18 +94,6 @@ def test_a_mission_the_autopilot_rejects_is_a_stall_and_the_companion_holds(work
     assert "speed_sent" not in kinds_after(log, "stall")
 
 
-def planned_survey(field_dir: Path):
-    """The survey as the companion plans it from the bridge's home (the outline's first vertex)."""
-    from mission.field import load_field_dir
-    from mission.items import build_mission
-    from mission.planning import plan_coverage
-
-    folder = load_field_dir(field_dir)
-    lon, lat = folder.field.outline.exterior.coords[0][:2]
-    plan = plan_coverage(folder.field, start=(lat, lon))
-    return build_mission(plan, folder.field, nominal_speed=NOMINAL, home=(lat, lon))
-
-
 @pytest.fixture(scope="module")
 def mission_without_return(workdir, field_dir) -> Path:
     """The survey less its final RTL item."""
@@ -134,7 +103,7 @@ def mission_without_return(workdir, field_dir) -> Path:
 
     from mission.formats import write_mission
 
-    mission = planned_survey(field_dir)
+    mission = planned_survey(field_dir, nominal=NOMINAL)
     assert mission.items[-1].command == mavlink.MAV_CMD_NAV_RETURN_TO_LAUNCH
     return write_mission(replace(mission, items=mission.items[:-1]), workdir / "no-return.plan")
 
@@ -165,7 +134,7 @@ def mission_with_a_long_hold(workdir, field_dir) -> Path:
 
     from mission.formats import write_mission
 
-    mission = planned_survey(field_dir)
+    mission = planned_survey(field_dir, nominal=NOMINAL)
     waypoints = [i for i, item in enumerate(mission.items) if item.command == mavlink.MAV_CMD_NAV_WAYPOINT]
     items = list(mission.items)
     items[waypoints[1]] = replace(items[waypoints[1]], param1=120.0)

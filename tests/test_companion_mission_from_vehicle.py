@@ -24,27 +24,9 @@ from sitl_fixtures import lockstep_sitl
 
 from companion.app import EXIT_OK, fly
 from companion.flight_log import read_flight_log
-from ground_tools.training.export import write_excess_green_model
 
 MAVPROXY = shutil.which("mavproxy.py", path=str(Path(sys.executable).parent)) or shutil.which("mavproxy.py")
 NOMINAL = 3.0
-
-
-@pytest.fixture(scope="module")
-def workdir(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp("mission-from-vehicle")
-
-
-@pytest.fixture(scope="module")
-def model(workdir) -> Path:
-    return write_excess_green_model(workdir / "exg.onnx")
-
-
-@pytest.fixture(scope="module")
-def field_dir(workdir) -> Path:
-    from mission.synth import write_synthetic_field
-
-    return write_synthetic_field(workdir / "field", seed=15, size_m=(12.0, 16.0))
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,6 @@ import hashlib
 import socket
 import threading
 import time
-from pathlib import Path
 
 import pytest
 from cli_fixtures import run_cli
@@ -22,7 +21,6 @@ from sitl_fixtures import Gcs, free_port, lockstep_sitl
 from companion.app import EXIT_OK, fly
 from companion.flight_log import read_flight_log
 from companion.signing import SigningKeyError, load_signing_key, mavutil_address, parse_signing_key
-from ground_tools.training.export import write_excess_green_model
 from mission.errors import UserError
 
 NOMINAL = 3.0
@@ -87,24 +85,7 @@ def test_bad_key_files_are_a_one_line_error_with_exit_2(tmp_path):
         assert not log_dir.exists(), name
 
 
-# --- a signed flight and a spoofer ----------------------------------------------------------------------
-
-
-@pytest.fixture(scope="module")
-def workdir(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp("signing")
-
-
-@pytest.fixture(scope="module")
-def model(workdir) -> Path:
-    return write_excess_green_model(workdir / "exg.onnx")
-
-
-@pytest.fixture(scope="module")
-def field_dir(workdir) -> Path:
-    from mission.synth import write_synthetic_field
-
-    return write_synthetic_field(workdir / "field", seed=15, size_m=(12.0, 16.0))
+# --- a signed flight and a spoofer (workdir, model, field_dir: conftest.py) -------------------------------
 
 
 class Spoofer(threading.Thread):

@@ -131,13 +131,15 @@ import json
 import numpy as np
 import openvino
 from pymavlink import mavutil
-from companion.model_info import DEFAULT_MODEL
+from companion.model_info import DEFAULT_MODEL, read_model_info
 from companion.perception import Segmenter
 
 link = mavutil.mavlink_connection("udpin:127.0.0.1:0")
 link.close()
 frame = np.random.default_rng(0).integers(0, 256, (240, 320, 3), dtype=np.uint8)
-metrics = {b: Segmenter.load(DEFAULT_MODEL, b).metrics(frame) for b in ("onnxruntime", "openvino", "openvino-int8")}
+# the int8 route where the shipped model has an int8 twin (v4 has none: docs/model.md)
+backends = ("onnxruntime", "openvino") + (("openvino-int8",) if read_model_info(DEFAULT_MODEL).raw.get("int8") else ())
+metrics = {b: Segmenter.load(DEFAULT_MODEL, b).metrics(frame) for b in backends}
 print(json.dumps({"devices": openvino.Core().available_devices, "dialect": mavutil.current_dialect, **metrics}))
 """
 
@@ -152,7 +154,8 @@ def test_every_backend_runs_the_shipped_model_in_the_trimmed_image(container):
     assert all(0.0 <= value <= 1.0 for value in reference), reference
     # bf16 (on AMX) or fp32 agrees with ONNX Runtime closely; int8 within what quantization costs.
     assert found["openvino"] == pytest.approx(reference, abs=0.02), found
-    assert found["openvino-int8"] == pytest.approx(reference, abs=0.1), found
+    if "openvino-int8" in found:
+        assert found["openvino-int8"] == pytest.approx(reference, abs=0.1), found
 
 
 @pytest.mark.parametrize(

@@ -153,7 +153,7 @@ def test_missing_model_is_a_user_error(tmp_path):
 
 
 def test_unknown_backend_is_a_user_error(tiny_model):
-    with pytest.raises(UserError, match="onnxruntime, openvino, openvino-int8, torch"):
+    with pytest.raises(UserError, match="onnxruntime, openvino, openvino-fp32, openvino-int8, torch"):
         Segmenter.load(tiny_model, backend="tensorrt")
 
 
@@ -307,3 +307,27 @@ def test_fly_rejects_an_unknown_backend_in_one_line():
     result = subprocess.run(run, capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
     assert "invalid choice: 'tensorrt'" in result.stderr and "openvino-int8" in result.stderr
+
+
+@pytest.mark.parametrize("backend", ["openvino", "openvino-fp32", "onnxruntime"])
+def test_one_segmenter_serves_two_threads_at_once(tiny_model, backend):
+    # The evaluation scores two flights at once from one segmenter (--jobs 2); an OpenVINO infer request
+    # used by two threads raises "Infer Request is busy".
+    if backend.startswith("openvino"):
+        pytest.importorskip("openvino")
+    from concurrent.futures import ThreadPoolExecutor
+
+    frame = np.random.default_rng(4).integers(0, 256, size=(240, 320, 3), dtype=np.uint8)
+    segmenter = Segmenter.load(tiny_model, backend=backend)
+    expected = segmenter.logits(frame)
+    with ThreadPoolExecutor(4) as pool:
+        results = list(pool.map(lambda _: segmenter.logits(frame), range(64)))
+    assert all(np.array_equal(r, expected) for r in results)
+
+
+def test_the_fp32_backend_matches_onnxruntime(tiny_model, frame):
+    pytest.importorskip("openvino")
+    fp32 = Segmenter.load(tiny_model, backend="openvino-fp32")
+    assert fp32.backend == "openvino-fp32" and fp32.runner.precision == "f32"
+    reference = Segmenter.load(tiny_model, backend="onnxruntime").logits(frame)
+    assert np.abs(fp32.logits(frame) - reference).max() < 1e-4

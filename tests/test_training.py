@@ -22,6 +22,7 @@ from ground_tools.training.train import (  # noqa: E402
     split_rasters,
     to_input_tensor,
     train,
+    training_loss,
 )
 from mission.errors import UserError  # noqa: E402
 from overfomo.cli import main  # noqa: E402
@@ -192,7 +193,10 @@ def test_train_resume_and_export_round_trip(toy_fields, tmp_path):
         precision="fp32",
         val_tiles=4,
     )
-    first = train(TrainConfig(epochs=1, **base))
+    first = train(TrainConfig(epochs=1, class_weights=(1.0, 1.0, 3.0), **base))
+    assert json.loads(Path(first["paths"]["onnx"]).with_suffix(".json").read_text())["training"][
+        "class_weights"
+    ] == [1.0, 1.0, 3.0]
     history = [json.loads(line) for line in (out / "history.jsonl").read_text().splitlines()]
     assert [h["epoch"] for h in history] == [1]
     assert {"iou_background", "iou_crop", "iou_weed"} <= set(history[0])
@@ -317,3 +321,41 @@ def test_fp16_weights_load_into_the_fp32_model_and_fine_tune(toy_fields, tmp_pat
     )
     result = train(TrainConfig(out=tmp_path / "run", init_from=paths["pt"], **base))
     assert Path(result["paths"]["onnx"]).exists()
+
+
+def test_class_weights_shift_the_model_towards_weed():
+    # The same model, batch and optimizer; one step of each loss: weighting weed 20x raises the weed
+    # calls on the batch from fewer than the true weed pixels to more (the prior shift it exists for).
+    frames, labels = zip(
+        *(_toy_raster(np.random.default_rng(seed), 64, 64) for seed in range(4)), strict=True
+    )
+    x = to_input_tensor(np.stack(frames))
+    y = torch.from_numpy(np.stack(labels).astype(np.int64))
+    weed_share = {}
+    for weights in (None, (1.0, 1.0, 20.0)):
+        torch.manual_seed(0)
+        model = build_model("unet-tiny")
+        optimizer = torch.optim.Adam(model.parameters(), lr=1e-2)
+        config = TrainConfig(data=(Path("."),), out=Path("run"), class_weights=weights)
+        for _ in range(3):
+            loss = training_loss(config)(model(x), y)
+            optimizer.zero_grad()
+            loss.backward()
+            optimizer.step()
+        with torch.no_grad():
+            weed_share[weights] = (model(x).argmax(dim=1) == 2).float().mean().item()
+    true_share = (y == 2).float().mean().item()
+    assert weed_share[None] < true_share < weed_share[(1.0, 1.0, 20.0)]
+
+
+@pytest.mark.parametrize("weights", [(1.0, 1.0), (1.0, 0.0, 2.0), (1.0, 1.0, float("nan"))])
+def test_bad_class_weights_are_user_errors(weights, tmp_path):
+    with pytest.raises(UserError, match="--class-weights"):
+        TrainConfig(data=(tmp_path,), out=tmp_path / "run", class_weights=weights)
+
+
+def test_cli_bad_class_weights_exit_2(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exited:
+        main(["train", "--synthetic", "1000", "--class-weights", "1,1,-3", "--out", str(tmp_path / "run")])
+    assert exited.value.code == 2 and "three positive numbers" in capsys.readouterr().err
+    assert not (tmp_path / "run").exists()

@@ -44,6 +44,9 @@ class TrainConfig:
     lr_schedule: str = "constant"  # "constant" (the paper) or "cosine" (decays to 5 % over all epochs)
     # "ce" (cross-entropy) or "ce+dice"; Dice over-weights the rare weed class (crop gets called weed).
     loss: str = "ce"
+    # Cross-entropy weight per class (background, crop, weed); None: unweighted. A weed weight > 1 counters
+    # the under-calling of the rare weed class that unweighted fine-tunes showed (docs/model.md, A/B runs).
+    class_weights: tuple[float, float, float] | None = None
     seed: int = 0
     exclude_fields: tuple[str, ...] = ()
     val_data: tuple[Path, ...] = ()
@@ -69,6 +72,12 @@ class TrainConfig:
             raise UserError(f"unknown --lr-schedule {self.lr_schedule!r}; choose constant or cosine")
         if self.loss not in ("ce", "ce+dice"):
             raise UserError(f"unknown --loss {self.loss!r}; choose ce or ce+dice")
+        if self.class_weights is not None and (
+            len(self.class_weights) != 3 or not all(w > 0 and math.isfinite(w) for w in self.class_weights)
+        ):
+            raise UserError(
+                f"--class-weights needs three positive numbers (background,crop,weed), got {self.class_weights}"
+            )
         if self.init_from is not None and self.resume:
             raise UserError("--init-from starts a new run and --resume continues one: pass only one of them")
         if self.precision not in ("bf16", "fp32"):
@@ -269,6 +278,22 @@ def _score(metrics: dict) -> float:
     return float(np.nanmean([metrics["iou_crop"], metrics["iou_weed"]]))
 
 
+def training_loss(config: TrainConfig):
+    """The loss of `config` as a function of (N x C x H x W logits, N x H x W labels): cross-entropy, with the
+    class weights if any, plus Dice for "ce+dice"."""
+    import segmentation_models_pytorch as smp
+    import torch
+
+    weight = None if config.class_weights is None else torch.tensor(config.class_weights)
+    dice = smp.losses.DiceLoss(mode="multiclass") if config.loss == "ce+dice" else None
+
+    def loss_of(logits, labels):
+        loss = torch.nn.functional.cross_entropy(logits, labels, weight=weight)
+        return loss if dice is None else loss + dice(logits, labels)
+
+    return loss_of
+
+
 def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> dict:
     """Train (or resume) and export the best checkpoint; returns the final summary. `progress` counts each
     epoch's steps (task "epoch E/N"), with the running loss."""
@@ -321,9 +346,7 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             f"{out} already holds a training run ({last_path}); pass --resume or choose another --out"
         )
 
-    import segmentation_models_pytorch as smp
-
-    dice = smp.losses.DiceLoss(mode="multiclass")
+    loss_of = training_loss(config)
     total_steps = config.epochs * config.steps_per_epoch
     model.train()
     last_epoch = (
@@ -345,9 +368,7 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=config.precision == "bf16"):
                 logits = model(x)
             logits = logits.float()
-            loss = torch.nn.functional.cross_entropy(logits, y)
-            if config.loss == "ce+dice":
-                loss = loss + dice(logits, y)
+            loss = loss_of(logits, y)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()
@@ -432,6 +453,7 @@ def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "
         "seed": config.get("seed"),
         "lr_schedule": config.get("lr_schedule"),
         "loss": config.get("loss"),
+        "class_weights": config.get("class_weights"),
         "data": config.get("data"),
         "exclude_fields": config.get("exclude_fields"),
         "validation_iou": {k[4:]: v for k, v in metrics.items() if k.startswith("iou_")},

@@ -46,6 +46,16 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _class_weights(text: str) -> tuple[float, float, float]:
+    try:
+        weights = tuple(float(part) for part in text.split(","))
+    except ValueError:
+        weights = ()
+    if len(weights) != 3 or not all(0 < w < float("inf") for w in weights):
+        raise argparse.ArgumentTypeError(f"expected three positive numbers like 1,1,3.5, got {text!r}")
+    return weights
+
+
 def register(subparsers) -> None:
     from ground_tools.training.model import DEFAULT_ARCHITECTURE, architecture_names
 
@@ -135,6 +145,12 @@ def register(subparsers) -> None:
         choices=("ce", "ce+dice"),
         default="ce",
         help="cross-entropy (default) or cross-entropy + Dice",
+    )
+    parser.add_argument(
+        "--class-weights",
+        type=_class_weights,
+        metavar="BG,CROP,WEED",
+        help="cross-entropy weight per class, e.g. 1,1,3.5 (default: unweighted)",
     )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
@@ -243,6 +259,7 @@ def run(args) -> int:
         learning_rate=args.lr,
         lr_schedule=args.lr_schedule,
         loss=args.loss,
+        class_weights=args.class_weights,
         seed=args.seed,
         exclude_fields=tuple(args.exclude_field),
         val_data=tuple(args.val_data),

@@ -145,9 +145,9 @@ def fly_one(
         )
     if segmenter is None:
         from companion.perception import load_segmenter
-        from ground_tools.score import SCORING_BACKEND
+        from ground_tools.score import scoring_backend
 
-        segmenter = load_segmenter(config.model, SCORING_BACKEND)
+        segmenter = load_segmenter(config.model, scoring_backend())
     ctx = EvalContext(config=config, paths=EvalPaths(config.out), fields=fields, fly=fly, segmenter=segmenter)
     return flight_stage(spec, ctx)  # a fresh context: its own PortAllocator, so its own ports
 

@@ -85,9 +85,9 @@ def _run_evaluation(
     pending = [s for s in specs if not paths.result(s).is_file()]
     if pending and segmenter is None and config.ray is None:  # a Ray task loads its own
         from companion.perception import load_segmenter
-        from ground_tools.score import SCORING_BACKEND
+        from ground_tools.score import scoring_backend
 
-        segmenter = load_segmenter(config.model, SCORING_BACKEND)
+        segmenter = load_segmenter(config.model, scoring_backend())
     ctx = EvalContext(config=config, paths=paths, fields=fields, fly=fly or fly_in_sitl, segmenter=segmenter)
     if done:
         log.info(
