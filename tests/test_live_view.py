@@ -505,14 +505,15 @@ PAGE_STATE = """(() => !document.getElementById('frame-count') ? null : JSON.str
 @pytest.mark.slow
 def test_the_page_shows_the_flight_live_in_chromium(tmp_path):
     executable = chromium()
-    from test_companion_flight import FIELD_SEED, FIELD_SIZE, SitlBridge, fly_config
+    from sitl_fixtures import FLIGHT_FIELD_SEED, FLIGHT_FIELD_SIZE
+    from test_companion_flight import SitlBridge, fly_config
 
     from companion.app import EXIT_OK, fly
     from ground_tools.training.export import write_excess_green_model
     from mission.synth import write_synthetic_field
 
     model = write_excess_green_model(tmp_path / "exg.onnx")
-    field = write_synthetic_field(tmp_path / "field", seed=FIELD_SEED, size_m=FIELD_SIZE)
+    field = write_synthetic_field(tmp_path / "field", seed=FLIGHT_FIELD_SEED, size_m=FLIGHT_FIELD_SIZE)
     mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
     view_port, token = free_port(socket.SOCK_STREAM), "tok-123"
     config = fly_config(

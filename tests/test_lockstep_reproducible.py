@@ -16,8 +16,8 @@ import re
 import time
 
 import pytest
-from sitl_fixtures import ORIGIN, Gcs, free_port, write_field
-from test_companion_flight import FIELD_SEED, FIELD_SIZE, run_flight
+from sitl_fixtures import FLIGHT_FIELD_SEED, FLIGHT_FIELD_SIZE, ORIGIN, Gcs, free_port, write_field
+from test_companion_flight import run_flight
 
 from companion.app import EXIT_OK
 from companion.control import SafetyLimits
@@ -98,7 +98,7 @@ def test_the_same_lockstep_flight_flown_twice_gives_the_same_frames(tmp_path):
     from companion.perception import Segmenter
     from mission.synth import write_synthetic_field
 
-    field = write_synthetic_field(tmp_path / "field", seed=FIELD_SEED, size_m=FIELD_SIZE)
+    field = write_synthetic_field(tmp_path / "field", seed=FLIGHT_FIELD_SEED, size_m=FLIGHT_FIELD_SIZE)
     model = write_excess_green_model(tmp_path / "exg.onnx")
     slow = SlowSegmenter(Segmenter.load(model), every=4, delay_s=OVERRUN_S)
     first = run_flight(tmp_path, field, model, "first")
