@@ -191,8 +191,7 @@ class SpeedControl(VehicleWatch):
             return
         here = self.plan.local.to_local(position.lat, position.lon)
         current = self.link.state.mission_current
-        ahead = [(e, n) for seq, e, n in self.plan.waypoints if seq >= current]
-        remaining = remaining_path_m(here, ahead, 0, home=(0.0, 0.0))
+        remaining = remaining_path_m(here, self.plan.waypoints_ahead(current), 0, home=(0.0, 0.0))
         elapsed = self._elapsed_before_reboot + t - self.takeoff_t
         verdict = budget_verdict(
             remaining_m=remaining,

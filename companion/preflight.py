@@ -210,6 +210,10 @@ class FlightPlan:
     local: Any  # mission.geodesy.LocalFrame centred on home
     waypoints: tuple[tuple[int, float, float], ...]  # (seq, east, north) in metres from home
 
+    def waypoints_ahead(self, current: int) -> list[tuple[float, float]]:
+        """(east, north) of the waypoints from mission item `current` on: the path still to fly."""
+        return [(e, n) for seq, e, n in self.waypoints if seq >= current]
+
 
 def mission_for_home(inputs: Inputs, home: Home, *, max_home_distance_m: float) -> MissionPlan:
     """The field planned from the vehicle's home, or the mission file's, checked to be for this place."""

@@ -150,8 +150,9 @@ class VehicleWatch:
         return self.plan.local.to_local(latest.lat, latest.lon)
 
     def _remaining_m(self, here: tuple[float, float], current: int, *, home: bool = False) -> float:
-        ahead = [(e, n) for seq, e, n in self.plan.waypoints if seq >= current]
-        return remaining_path_m(here, ahead, 0, home=(0.0, 0.0) if home else None)
+        return remaining_path_m(
+            here, self.plan.waypoints_ahead(current), 0, home=(0.0, 0.0) if home else None
+        )
 
     async def _stall(self, reason: str) -> None:
         """The mission does not go on: stop adapting, say why, act per --on-stall."""
@@ -179,7 +180,7 @@ class VehicleWatch:
         if here is None:
             return
         limits = self.plan.limits
-        ahead = [(e, n) for seq, e, n in self.plan.waypoints if seq >= state.mission_current]
+        ahead = self.plan.waypoints_ahead(state.mission_current)
         path_m = self._remaining_m(here, state.mission_current)
         home_m = math.dist(ahead[-1] if ahead else here, (0.0, 0.0))
         verdict = battery_verdict(

@@ -34,7 +34,7 @@ from mission.camera import CameraModel
 from mission.errors import UserError
 from mission.footprint import frame_to_raster
 from mission.progress import ProgressCallback, no_progress
-from mission.resample import NUM_LABEL_CLASSES, reduced_size, resolve_labels
+from mission.resample import NUM_LABEL_CLASSES, reduced_transform, resolve_labels
 from sitl_bridge.camera import PREREDUCE_BELOW, frame_blur_px, frame_gsd_m
 
 logger = logging.getLogger(__name__)
@@ -92,12 +92,9 @@ class FieldTruth:
         raster_gsd = float(math.hypot(transform.a, transform.d))
         labels = np.where(labels < NUM_LABEL_CLASSES, labels, BACKGROUND).astype(np.uint8)
         if raster_gsd < PREREDUCE_BELOW * camera.gsd_m:  # the emulator's pre-reduction (load_mosaic)
-            from affine import Affine
-
-            factor = raster_gsd / camera.gsd_m
-            width, height = reduced_size(labels.shape[1], labels.shape[0], factor)
-            transform = transform @ Affine.scale(labels.shape[1] / width, labels.shape[0] / height)
-            labels = resolve_labels(labels, factor)
+            reduced = resolve_labels(labels, raster_gsd / camera.gsd_m)
+            transform = reduced_transform(transform, labels.shape, reduced.shape)
+            labels = reduced
         self.labels = labels
         self.transform = transform
         self.camera = camera

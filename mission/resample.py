@@ -30,6 +30,13 @@ def reduced_size(width: int, height: int, factor: float) -> tuple[int, int]:
     return max(1, int(round(width * factor))), max(1, int(round(height * factor)))
 
 
+def reduced_transform(transform, full_hw: tuple[int, int], reduced_hw: tuple[int, int]):
+    """The affine transform of a raster reduced from `full_hw` to `reduced_hw` pixels over the same ground."""
+    from affine import Affine
+
+    return transform @ Affine.scale(full_hw[1] / reduced_hw[1], full_hw[0] / reduced_hw[0])
+
+
 def reduce_image(image: np.ndarray, factor: float) -> np.ndarray:
     """`image` (H x W or H x W x C uint8) scaled by `factor` with area averaging, as the camera emulator
     pre-reduces an orthomosaic."""

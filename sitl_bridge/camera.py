@@ -23,7 +23,7 @@ from mission.errors import FieldError
 from mission.footprint import frame_to_raster
 from mission.geodesy import WGS84
 from mission.motion_blur import blur_length_px, motion_blur
-from mission.resample import reduce_image
+from mission.resample import reduce_image, reduced_transform
 
 PREREDUCE_BELOW = 0.8  # pre-reduce the mosaic when its GSD is finer than 0.8 x the camera's
 
@@ -58,7 +58,6 @@ def load_mosaic(path: str | Path, *, target_gsd_m: float | None = None) -> Mosai
     """Read an RGB GeoTIFF (3 or 4 bands of uint8; 1 band is shown as grey), reduced by area averaging to
     about `target_gsd_m` when it is finer. Raises FieldError for a missing or unusable file."""
     import rasterio
-    from affine import Affine
 
     path = Path(path)
     if not path.exists():
@@ -85,9 +84,7 @@ def load_mosaic(path: str | Path, *, target_gsd_m: float | None = None) -> Mosai
     gsd = abs(transform.a)
     if target_gsd_m is not None and gsd < PREREDUCE_BELOW * target_gsd_m:
         reduced = reduce_image(image, gsd / target_gsd_m)  # the reduction training samples get too
-        transform = transform @ Affine.scale(
-            image.shape[1] / reduced.shape[1], image.shape[0] / reduced.shape[0]
-        )
+        transform = reduced_transform(transform, image.shape[:2], reduced.shape[:2])
         image = reduced
     return Mosaic(image=image, transform=transform, crs=crs)
 
