@@ -66,8 +66,9 @@ REPLAY_GAP_S = 0.05  # between the replayed frames: the page fetches each image 
 async def follow_page(
     session: aiohttp.ClientSession, url: str, stop: asyncio.Event, connected
 ) -> tuple[int, int]:
-    """One page's traffic: the update stream, and the image of each new frame (as the page's newest-frame
-    view and its mosaic fetch it; a browser caches it, so once). Returns (frames seen, images fetched)."""
+    """One page's traffic: the update stream, the image of each new frame (as the page's newest-frame view
+    and its mosaic fetch it; a browser caches it, so once) and its segmentation overlay. Returns (frames
+    seen, images fetched)."""
     seen = images = 0
     while not stop.is_set():
         with contextlib.suppress(aiohttp.ClientError, ConnectionError):
@@ -81,10 +82,11 @@ async def follow_page(
                     elif line.startswith("data: ") and event == "frame":
                         frame = json.loads(line[6:])
                         seen += 1
-                        if frame.get("image"):
-                            async with session.get(f"{url}frame/{frame['seq']}") as image:
-                                await image.read()
-                            images += 1
+                        for kind, route in (("image", "frame"), ("classes", "overlay")):
+                            if frame.get(kind):
+                                async with session.get(f"{url}{route}/{frame['seq']}") as image:
+                                    await image.read()
+                                images += 1
         await asyncio.sleep(RECONNECT_S)
     return seen, images
 
@@ -212,15 +214,18 @@ def one_flight(field: Path, model: Path | None, segmenter, log_dir: Path, *, pag
 # --- the live view alone: a flown flight's records replayed -------------------------------------------------
 
 
-def feed_frames(live_writer: LiveLogWriter, frames: list[tuple[dict, np.ndarray]]) -> None:
+Replayed = tuple[dict, np.ndarray, np.ndarray | None]  # a frame's record, its image and its class map
+
+
+def feed_frames(live_writer: LiveLogWriter, frames: list[Replayed]) -> None:
     """As `fly --live-view`'s log thread does: each frame written and handed to the live view, one each
     REPLAY_GAP_S."""
-    for record, image in frames:
-        live_writer.write_frame(record, image)
+    for record, image, classes in frames:
+        live_writer.write_frame(record, image, classes)
         time.sleep(REPLAY_GAP_S)
 
 
-async def replay(log_dir: Path, frames: list[tuple[dict, np.ndarray]], pages: int) -> float:
+async def replay(log_dir: Path, frames: list[Replayed], pages: int) -> float:
     """The log's thread and the live view alone, fed a flown flight's frames, with `pages` pages following
     (or none): this process's CPU time per frame, in ms. Without the flight's noise, the pages' cost shows."""
     view = LiveView(LiveViewConfig(port=free_port(socket.SOCK_STREAM)))
@@ -331,7 +336,14 @@ def run(args: argparse.Namespace, width: float, height: float) -> int:
                     flush=True,
                 )
         flown = read_flight_log(tmp / "log-warm-up")
-        frames = [({k: v for k, v in f.items() if k != "image"}, flown.load_image(f)) for f in flown.frames]
+        frames = [
+            (
+                {k: v for k, v in f.items() if k not in ("image", "classes")},
+                flown.load_image(f),
+                flown.load_classes(f),
+            )
+            for f in flown.frames
+        ]
         alone = {0: [], args.pages: []}
         for n in range(args.rounds):
             for pages in (0, args.pages) if n % 2 == 0 else (args.pages, 0):

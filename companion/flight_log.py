@@ -3,11 +3,14 @@
     LOG/flight.json     metadata (mission, law and its parameters, camera, versions), written once, atomically
     LOG/frames.jsonl    one JSON object per frame (keys below), flushed and fsynced line by line
     LOG/frames/NNNNNN.png  the frames, lossless, each written to a temporary name and renamed
+    LOG/frames/NNNNNN.classes.png  the model's class map of the frame in WeedMap's label colours (black
+                        background, green crop, red weed), at the resolution cr and cl were counted on
     LOG/events.jsonl    mode changes, failsafes, errors: {"t_wall", "t", "kind", "message", ...}
 
 Per-frame keys (DESIGN.md, "Flight log"): seq, t, lat, lon, alt, yaw, speed, speed_cmd, cr, cl, G,
-infer_ms, image. Extra keys are welcome; these keep their names and meanings. A frame's image file is
-complete before its line is written, so every line names a readable image.
+infer_ms, image. Extra keys are welcome; these keep their names and meanings (`classes` names the class map
+where the model made one). A frame's image files are complete before its line is written, so every line
+names readable images.
 """
 
 from __future__ import annotations
@@ -20,8 +23,9 @@ from pathlib import Path
 
 import numpy as np
 
-from mission.errors import UserError
+from mission.errors import FieldError, UserError
 from mission.files import write_bytes_atomic
+from mission.labels import LABEL_COLOURS, labels_from_colour
 
 METADATA_FILE = "flight.json"
 FRAMES_FILE = "frames.jsonl"
@@ -65,22 +69,28 @@ class FlightLogWriter:
         fh.flush()
         os.fsync(fh.fileno())
 
-    def write_frame(self, record: dict, image: np.ndarray | None) -> dict:
-        """Store the frame's image (if any) and append its record; returns the record as written."""
+    def write_frame(self, record: dict, image: np.ndarray | None, classes: np.ndarray | None = None) -> dict:
+        """Store the frame's image and the model's class map of it (either may be None) and append its record;
+        returns the record as written."""
         record = dict(record)
+        stem = f"{FRAMES_DIR}/{int(record['seq']):06d}"
         if image is not None:
-            import cv2
-
-            name = f"{FRAMES_DIR}/{int(record['seq']):06d}.png"
-            ok, buf = cv2.imencode(".png", np.ascontiguousarray(image[:, :, ::-1]))
-            if not ok:
-                raise OSError("PNG encoding of a frame failed")
-            write_bytes_atomic(self.folder / name, buf.tobytes())
-            record["image"] = name
+            record["image"] = self._write_png(f"{stem}.png", image)
+        if classes is not None:
+            record["classes"] = self._write_png(f"{stem}.classes.png", _CLASS_COLOURS[classes])
         for key in FRAME_KEYS:
             record.setdefault(key, None)
         self._append(self._frames, record)
         return record
+
+    def _write_png(self, name: str, rgb: np.ndarray) -> str:
+        import cv2
+
+        ok, buf = cv2.imencode(".png", np.ascontiguousarray(rgb[:, :, ::-1]))
+        if not ok:
+            raise OSError(f"PNG encoding of {name} failed")
+        write_bytes_atomic(self.folder / name, buf.tobytes())
+        return name
 
     def event(self, kind: str, message: str, *, t: float | None = None, **extra) -> None:
         self._append(self._events, {"t_wall": time.time(), "t": t, "kind": kind, "message": message, **extra})
@@ -95,6 +105,9 @@ class FlightLogWriter:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+_CLASS_COLOURS = LABEL_COLOURS.astype(np.uint8)  # class id -> RGB, so that a class map reads as labels do
 
 
 def _json_default(value):
@@ -116,13 +129,32 @@ class FlightLog:
 
     def load_image(self, frame: dict) -> np.ndarray | None:
         """The frame's RGB image, or None when its file is missing or unreadable."""
-        import cv2
-
         path = self.image_path(frame)
-        if path is None or not path.is_file():
-            return None
-        bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
-        return None if bgr is None else bgr[:, :, ::-1].copy()
+        return read_frame_image(path) if path is not None else None
+
+    def load_classes(self, frame: dict) -> np.ndarray | None:
+        """The model's class map of the frame (uint8: 0 background, 1 crop, 2 weed), or None when the log has
+        none for it or its file is missing or unreadable."""
+        return read_class_map(self.folder / frame["classes"]) if frame.get("classes") else None
+
+
+def read_frame_image(path: Path) -> np.ndarray | None:
+    """A logged frame's RGB image, or None when the file is missing or unreadable."""
+    import cv2
+
+    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR) if path.is_file() else None
+    return None if bgr is None else bgr[:, :, ::-1].copy()
+
+
+def read_class_map(path: Path) -> np.ndarray | None:
+    """A logged class map (0 background, 1 crop, 2 weed), or None when the file is missing or unreadable."""
+    rgb = read_frame_image(path)
+    if rgb is None:
+        return None
+    try:
+        return labels_from_colour(rgb, source=path.name)
+    except FieldError:
+        return None
 
 
 def _read_jsonl(path: Path, problems: list[str]) -> list[dict]:

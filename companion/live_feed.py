@@ -20,6 +20,7 @@ from companion.flight_log import FRAME_KEYS
 CLIENT_QUEUE_LENGTH = 16  # updates a page may fall behind before it loses the oldest (about 16 frames)
 # Every key a logged frame has (but `image`, which page_frame turns into a flag), and the control state.
 PAGE_FRAME_KEYS = tuple(key for key in FRAME_KEYS if key != "image") + ("fallback", "mode", "adapting")
+PICTURES = ("image", "classes")  # a frame record's files: the frame, the model's class map of it
 
 
 # --- what the page shows (pure) --------------------------------------------------------------------------------
@@ -30,9 +31,11 @@ def _finite(value: Any) -> Any:
 
 
 def page_frame(record: dict) -> dict:
-    """The part of a frame record the page uses; `image` says whether /frame/SEQ has its picture."""
+    """The part of a frame record the page uses; `image` says whether /frame/SEQ has its picture, `classes`
+    whether /overlay/SEQ has the model's class map over it."""
     out = {key: _finite(record.get(key)) for key in PAGE_FRAME_KEYS}
-    out["image"] = bool(record.get("image"))
+    for picture in PICTURES:
+        out[picture] = bool(record.get(picture))
     return out
 
 
@@ -126,7 +129,7 @@ class LiveFeed:
         self.frames: list[dict] = []
         self.events: list[dict] = []
         self.ended = False
-        self._images: dict[int, str] = {}  # seq -> image file relative to the folder
+        self._files: dict[tuple[int, str], str] = {}  # (seq, picture) -> its file relative to the folder
         self._pages: set[_Page] = set()
         self.dropped = 0  # updates pages lost by falling behind (for tests and the log)
 
@@ -138,8 +141,9 @@ class LiveFeed:
         seq = record.get("seq")
         if not isinstance(seq, int):
             return
-        if record.get("image"):
-            self._images[seq] = str(record["image"])
+        for picture in PICTURES:
+            if record.get(picture):
+                self._files[(seq, picture)] = str(record[picture])
         summary = page_frame(record)
         self.frames.append(summary)
         self._broadcast("frame", summary)
@@ -151,9 +155,10 @@ class LiveFeed:
             self.ended = True
         self._broadcast("event", event)
 
-    def image_file(self, seq: int) -> Path | None:
-        """The frame's image, if it is in the log folder (never a path outside it)."""
-        name = self._images.get(seq)
+    def image_file(self, seq: int, picture: str = "image") -> Path | None:
+        """The frame's image (or with picture="classes" its class map), if it is in the log folder (never a
+        path outside it)."""
+        name = self._files.get((seq, picture))
         if name is None or self.folder is None:
             return None
         folder = self.folder.resolve()

@@ -1,6 +1,7 @@
 """The live view's web server: aiohttp in the caller's event loop, serving the page (companion/live_static/),
-the updates of a LiveFeed as server-sent events (/updates) and each frame's image (/frame/SEQ: its small
-copy from PageImages where there is one, else the log's file). With a token, every request must present it
+the updates of a LiveFeed as server-sent events (/updates), each frame's image (/frame/SEQ: its small copy
+from PageImages where there is one, else the log's file) and the model's class map over it (/overlay/SEQ:
+made by the flight's log writer while a page is open, else from the log's two files here). With a token, every request must present it
 (`?token=`, `Authorization: Bearer`, or the cookie the page gets with it). A page that stops reading holds
 only its own handler, blocked on its own socket.
 """
@@ -21,7 +22,9 @@ from pathlib import Path
 
 from aiohttp import web
 
+from companion.flight_log import read_class_map, read_frame_image
 from companion.live_feed import LiveFeed, json_default, sse_message
+from companion.live_images import overlay_image
 from mission.errors import UserError
 
 log = logging.getLogger(__name__)
@@ -100,6 +103,7 @@ class LiveViewServer:
         self._closing = False
         self._handlers: set[asyncio.Task] = set()
         self.page_images = PageImages()
+        self.page_overlays = PageImages()
         # Open update streams. Also read from the flight log's thread (an int: a stale value costs one
         # frame's small image, made or not made, at most).
         self.pages_open = 0
@@ -115,6 +119,7 @@ class LiveViewServer:
         app.router.add_get("/updates", self._updates)
         app.router.add_get("/state", self._state)
         app.router.add_get("/frame/{seq:[0-9]+}", self._frame_image)
+        app.router.add_get("/overlay/{seq:[0-9]+}", self._overlay_image)
         return app
 
     async def start(self) -> None:
@@ -211,6 +216,20 @@ class LiveViewServer:
             headers={"Cache-Control": "max-age=3600"},
         )
 
+    async def _overlay_image(self, request: web.Request) -> web.Response:
+        seq = int(request.match_info["seq"])
+        body = self.page_overlays.get(seq)
+        if body is None:
+            image_file, classes_file = self.feed.image_file(seq), self.feed.image_file(seq, "classes")
+            if image_file is None or classes_file is None:
+                raise web.HTTPNotFound(text="no class map for this frame\n")
+            body = await asyncio.get_running_loop().run_in_executor(
+                None, _overlay_from_files, image_file, classes_file
+            )
+            if body is None:
+                raise web.HTTPNotFound(text="the frame's image or class map cannot be read\n")
+        return web.Response(body=body, content_type="image/jpeg", headers={"Cache-Control": "max-age=3600"})
+
     async def _updates(self, request: web.Request) -> web.StreamResponse:
         """Server-sent events: the whole state first, then each update as it comes."""
         response = web.StreamResponse(
@@ -248,3 +267,9 @@ class LiveViewServer:
             if task is not None:
                 self._handlers.discard(task)
         return response
+
+
+def _overlay_from_files(image_file: Path, classes_file: Path) -> bytes | None:
+    """The overlay JPEG of a logged frame, from its image and its class map."""
+    image, classes = read_frame_image(image_file), read_class_map(classes_file)
+    return None if image is None or classes is None else overlay_image(image, classes)

@@ -4,10 +4,11 @@
                     the events) and the fan-out of each update to the connected pages; event loop only
     LiveViewServer  companion.live_server: aiohttp in the caller's event loop: the page
                     (companion/live_static/), the updates as server-sent events (/updates), each frame's
-                    image (/frame/SEQ)
+                    image (/frame/SEQ) and the model's class map over it (/overlay/SEQ)
     LiveLogWriter   `overfomo fly --live-view`: wraps the flight log's writer and feeds each record as it is
                     written, from the log's own thread, so the frame path never waits for a page; while a
-                    page is open it also makes the frame's small JPEG there, once for every page
+                    page is open it also makes the frame's small JPEG and its overlay there, once for
+                    every page
     LogFollower     `overfomo watch`: feeds a flight log folder's records as its files grow
 
 The flight loop never waits for a browser: publishing an update appends it to one small bounded queue per
@@ -24,10 +25,9 @@ import json
 import time
 from pathlib import Path
 
-import numpy as np
-
 from companion.flight_log import EVENTS_FILE, FRAMES_FILE, METADATA_FILE
 from companion.live_feed import LiveFeed
+from companion.live_images import overlay_image, page_image
 from companion.live_server import LiveViewConfig, LiveViewServer, parse_listen
 from mission.errors import UserError
 
@@ -44,8 +44,6 @@ __all__ = [
 ]
 
 FOLLOW_POLL_S = 0.2  # how often `watch` looks for new lines in a log that grows
-PAGE_IMAGE_WIDTH_PX = 320  # the page's copy of a frame (`fly --live-view`; `watch` serves the log's files)
-PAGE_IMAGE_QUALITY = 80  # JPEG
 
 
 def check_flight_log_folder(folder: str | Path) -> Path:
@@ -61,25 +59,11 @@ def check_flight_log_folder(folder: str | Path) -> Path:
 # --- `fly --live-view`: fed by the flight log's writer ---------------------------------------------------------
 
 
-def page_image(image: np.ndarray) -> bytes | None:
-    """A frame (RGB, or grey) as the page shows it: at most PAGE_IMAGE_WIDTH_PX wide, JPEG. The page has a
-    side panel and a mosaic for it: the log's full-size PNG would cost the flight's CPU a copy per page."""
-    import cv2
-
-    height, width = image.shape[:2]
-    if width > PAGE_IMAGE_WIDTH_PX:
-        size = (PAGE_IMAGE_WIDTH_PX, max(1, round(height * PAGE_IMAGE_WIDTH_PX / width)))
-        image = cv2.resize(image, size, interpolation=cv2.INTER_AREA)
-    bgr = image[:, :, ::-1] if image.ndim == 3 else image
-    ok, data = cv2.imencode(".jpg", np.ascontiguousarray(bgr), [cv2.IMWRITE_JPEG_QUALITY, PAGE_IMAGE_QUALITY])
-    return data.tobytes() if ok else None
-
-
 class LiveLogWriter:
     """Wraps a companion.flight_log.FlightLogWriter: writes as it does, then hands the record to the feed
     on the event loop (write_frame runs in the log's thread; the loop gets the record when it is free).
-    With a server, while a page is open, it also makes the frame's small image for the pages there, once
-    for all of them."""
+    With a server, while a page is open, it also makes the frame's small image and its class map's overlay
+    for the pages there, once for all of them."""
 
     def __init__(
         self, writer, feed: LiveFeed, loop: asyncio.AbstractEventLoop, server: LiveViewServer | None = None
@@ -93,17 +77,22 @@ class LiveLogWriter:
     def folder(self) -> Path:
         return self.writer.folder
 
-    def write_frame(self, record: dict, image) -> dict:
-        written = self.writer.write_frame(record, image)
-        watched = self.server is not None and self.server.pages_open > 0
-        small = page_image(image) if watched and image is not None else None
+    def write_frame(self, record: dict, image, classes=None) -> dict:
+        written = self.writer.write_frame(record, image, classes)
+        watched = self.server is not None and self.server.pages_open > 0 and image is not None
+        small = page_image(image) if watched else None
+        overlaid = overlay_image(image, classes) if watched and classes is not None else None
         with contextlib.suppress(RuntimeError):  # the loop is closing: no page is left to show it
-            self.loop.call_soon_threadsafe(self._publish, written, small)
+            self.loop.call_soon_threadsafe(self._publish, written, small, overlaid)
         return written
 
-    def _publish(self, record: dict, small: bytes | None) -> None:
-        if small is not None and isinstance(record.get("seq"), int):
-            self.server.page_images.add(record["seq"], small)
+    def _publish(self, record: dict, small: bytes | None, overlaid: bytes | None) -> None:
+        seq = record.get("seq")
+        if isinstance(seq, int):
+            if small is not None:
+                self.server.page_images.add(seq, small)
+            if overlaid is not None:
+                self.server.page_overlays.add(seq, overlaid)
         self.feed.frame(record)
 
     def event(self, kind: str, message: str, *, t: float | None = None, **extra) -> None:

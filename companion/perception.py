@@ -5,8 +5,8 @@ top probability over those pixels, or over all pixels when there are none. `Segm
 model (NAME.onnx + NAME.json, optionally NAME.pt and NAME.int8.xml) through one of the runtimes of
 `companion.runtimes`: asked for by name, or by default the fastest one installed whose model files exist
 (openvino-int8, then openvino, then onnxruntime; flying never needs torch). The temperature stored in
-NAME.json is applied inside, so callers see calibrated probabilities. `Segmenter.metrics(rgb)` is what the
-companion calls every frame: it may run the model at a reduced input resolution (NAME.json's
+NAME.json is applied inside, so callers see calibrated probabilities. `Segmenter.analyse(rgb)` is what the
+companion calls every frame (cr, cl and the class map it logs; `metrics(rgb)` is its (cr, cl)): it may run the model at a reduced input resolution (NAME.json's
 `onboard.metrics_scale`, chosen where cr and cl agree with the full resolution) for speed, and on OpenVINO it
 runs the metrics fused into the graph; `probabilities(rgb)` is always the full map at full resolution.
 """
@@ -14,6 +14,7 @@ runs the metrics fused into the graph; `probabilities(rgb)` is always the full m
 from __future__ import annotations
 
 import logging
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -30,9 +31,11 @@ __all__ = [
     "AUTO_ORDER",
     "BACKENDS",
     "DEFAULT_MODEL",
+    "FrameAnalysis",
     "ModelInfo",
     "Segmenter",
     "check_frame",
+    "frame_analysis",
     "frame_metrics",
     "load_segmenter",
     "metrics_from_signed_top",
@@ -41,20 +44,36 @@ __all__ = [
 ]
 
 
-def frame_metrics(probs: np.ndarray) -> tuple[float, float]:
-    """(cr, cl) of an H x W x 3 probability map (class 0 background, 1 crop, 2 weed), DESIGN.md eq. 8-9."""
+@dataclass(frozen=True)
+class FrameAnalysis:
+    """What the model made of one frame: the law's inputs and the class map they were counted on."""
+
+    cr: float
+    cl: float
+    classes: np.ndarray  # H x W uint8 argmax (0 background, 1 crop, 2 weed), at the metrics' resolution
+
+
+def frame_analysis(probs: np.ndarray) -> FrameAnalysis:
+    """cr, cl and the argmax of an H x W x 3 probability map (class 0 background, 1 crop, 2 weed), DESIGN.md
+    eq. 8-9."""
     probs = np.asarray(probs)
     if probs.ndim != 3 or probs.shape[2] != NUM_CLASSES or probs.shape[0] == 0 or probs.shape[1] == 0:
         raise UserError(f"frame_metrics needs an H x W x 3 probability map, got shape {probs.shape}")
     if not np.issubdtype(probs.dtype, np.floating):
         raise UserError(f"frame_metrics needs float probabilities, got dtype {probs.dtype}")
-    classes = probs.argmax(axis=2)
+    classes = probs.argmax(axis=2).astype(np.uint8)
     top = probs.max(axis=2)
     vegetation = classes != 0
     count = int(vegetation.sum())
     cr = count / vegetation.size
     cl = float(top[vegetation].mean(dtype=np.float64)) if count else float(top.mean(dtype=np.float64))
-    return float(cr), cl
+    return FrameAnalysis(float(cr), cl, classes)
+
+
+def frame_metrics(probs: np.ndarray) -> tuple[float, float]:
+    """(cr, cl) of an H x W x 3 probability map: `frame_analysis` without the class map."""
+    analysis = frame_analysis(probs)
+    return analysis.cr, analysis.cl
 
 
 def metrics_from_signed_top(signed_top: np.ndarray) -> tuple[float, float]:
@@ -178,8 +197,9 @@ class Segmenter:
         Sizes that are not multiples of the encoder's stride (32) are reflect-padded and cropped back."""
         return softmax_hwc(self.logits(rgb), self.info.temperature if temperature is None else temperature)
 
-    def metrics(self, rgb: np.ndarray) -> tuple[float, float]:
-        """(cr, cl) for the law, at the model's onboard metrics resolution (see the module doc)."""
+    def analyse(self, rgb: np.ndarray) -> FrameAnalysis:
+        """cr, cl and the class map for the law and the log, at the model's onboard metrics resolution (see the
+        module doc)."""
         check_frame(rgb)
         scale = self.info.metrics_scale
         if scale < 1.0:
@@ -189,9 +209,16 @@ class Segmenter:
             size = (max(8, round(width * scale)), max(8, round(height * scale)))
             rgb = cv2.resize(rgb, size, interpolation=cv2.INTER_AREA)
         if not self.runner.fuses_metrics:
-            return frame_metrics(self.probabilities(rgb))
+            return frame_analysis(self.probabilities(rgb))
         padded, (height, width) = pad_to_multiple(rgb, self.info.size_multiple)
-        return metrics_from_signed_top(self.runner.signed_top(padded)[:height, :width])
+        signed_top, classes = self.runner.fused_metrics(padded)
+        cr, cl = metrics_from_signed_top(signed_top[:height, :width])
+        return FrameAnalysis(cr, cl, np.ascontiguousarray(classes[:height, :width]))
+
+    def metrics(self, rgb: np.ndarray) -> tuple[float, float]:
+        """(cr, cl) of `analyse`."""
+        analysis = self.analyse(rgb)
+        return analysis.cr, analysis.cl
 
 
 def load_segmenter(

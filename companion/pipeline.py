@@ -1,5 +1,5 @@
 """The frame pipeline: one frame -> geotag and metrics -> the law's speed (and DO_CHANGE_SPEED) -> one log
-record -> the frame's ack, once the app is ready for the next frame. Inference and log writing run in threads
+record (with the model's class map) -> the frame's ack, once the app is ready for the next frame. Inference and log writing run in threads
 of their own, so a slow model or disk never stalls the event loop, and an inference still busy means the next
 frame is skipped, never queued.
 """
@@ -16,6 +16,7 @@ from typing import Any
 
 from companion.adaptation import SpeedControl
 from companion.cameras import Frame, LatestFrame
+from companion.perception import FrameAnalysis
 from companion.tasks import await_while
 
 log = logging.getLogger(__name__)
@@ -123,13 +124,13 @@ class FramePipeline:
             return frame.t
         return self.link.clock.to_vehicle(frame.t)
 
-    async def _infer(self, image, t: float | None) -> tuple[float | None, float | None, str | None, float]:
-        """(cr, cl, failure, seconds). One inference still running from an earlier frame means this one is
-        skipped (never a queue)."""
+    async def _infer(self, image, t: float | None) -> tuple[FrameAnalysis | None, str | None, float]:
+        """(the model's analysis, failure, seconds). One inference still running from an earlier frame means
+        this one is skipped (never a queue)."""
         if self._inference_busy is not None and not self._inference_busy.done():
-            return None, None, "inference still busy with an earlier frame", 0.0
+            return None, "inference still busy with an earlier frame", 0.0
         started = time.monotonic()
-        future = self._inference.submit(self.segmenter.metrics, image)
+        future = self._inference.submit(self.segmenter.analyse, image)
         self._inference_busy = future
         result = asyncio.wrap_future(future)
         # A hung model: give up on this frame once hang_s of vehicle time passed since the capture (a real
@@ -142,12 +143,12 @@ class FramePipeline:
             waited_s = now - t if now is not None and t is not None else wall_s
             if not result.done() and (waited_s > hang_s or wall_s > HUNG_WALL_S):
                 result.cancel()
-                return None, None, f"inference hung for {hang_s:.0f} s", wall_s
+                return None, f"inference hung for {hang_s:.0f} s", wall_s
         try:
-            cr, cl = result.result()
+            analysis = result.result()
         except Exception as exc:  # noqa: BLE001 - any model failure means: fly nominal, log it, go on
-            return None, None, f"inference failed: {type(exc).__name__}: {exc}", time.monotonic() - started
-        return float(cr), float(cl), None, time.monotonic() - started
+            return None, f"inference failed: {type(exc).__name__}: {exc}", time.monotonic() - started
+        return analysis, None, time.monotonic() - started
 
     async def process(self, frame: Frame) -> dict[str, Any]:
         link, control = self.link, self.control
@@ -158,7 +159,8 @@ class FramePipeline:
         geotag_wait_ms = (time.monotonic() - waited) * 1000.0
         await control.settle()  # the vehicle's state as of the capture: mode, mission progress
         adapting = control.adapting
-        cr, cl, failure, infer_s = await self._infer(frame.image, t)
+        analysis, failure, infer_s = await self._infer(frame.image, t)
+        cr, cl = (analysis.cr, analysis.cl) if analysis is not None else (None, None)
         law_cr, true_cr = cr, None
         if (
             self.truth is not None
@@ -230,7 +232,11 @@ class FramePipeline:
         if self.writer is not None:
             try:
                 await asyncio.get_running_loop().run_in_executor(
-                    self._log_writer, self.writer.write_frame, record, frame.image
+                    self._log_writer,
+                    self.writer.write_frame,
+                    record,
+                    frame.image,
+                    analysis.classes if analysis is not None else None,
                 )
             except OSError as exc:
                 self.events("log_error", f"frame {frame.seq} not logged: {exc}")

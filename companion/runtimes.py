@@ -11,8 +11,8 @@ reason to fly on something slower without saying so.
 
 OpenVINO compiles one static graph per input shape (the camera's frame size never changes in flight), and its
 runners fuse the onboard metrics into the graph: uint8 frame in, normalisation, the network, the temperature,
-the softmax's top probability and the argmax out as one H x W map (see `signed_top`), so neither the
-normalised input nor the 3 x H x W logits pass through numpy on the way to cr and cl.
+the softmax's top probability and the argmax out as two small H x W maps (see `fused_metrics`), so neither
+the normalised input nor the 3 x H x W logits pass through numpy on the way to cr, cl and the class map.
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ def error_line(exc: BaseException) -> str:
 
 class Runner:
     """Runs the network on preprocessed input: `logits` maps the 1 x 3 x H x W float32 input to 1 x 3 x H x W
-    float32 logits. A runner whose `fuses_metrics` is true also has `signed_top`."""
+    float32 logits. A runner whose `fuses_metrics` is true also has `fused_metrics`."""
 
     name: ClassVar[str]
     fuses_metrics: ClassVar[bool] = False
@@ -59,9 +59,10 @@ class Runner:
     def logits(self, batch: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 
-    def signed_top(self, image: np.ndarray) -> np.ndarray:
-        """H x W float32 for an H x W x 3 uint8 frame (H and W multiples of the model's stride): each pixel's
-        top temperature-scaled probability, negative where the argmax is background."""
+    def fused_metrics(self, image: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """For an H x W x 3 uint8 frame (H and W multiples of the model's stride): the H x W float32 signed top
+        (each pixel's top temperature-scaled probability, negative where the argmax is background) and the
+        H x W uint8 argmax (0 background, 1 crop, 2 weed; ties as numpy's argmax breaks them)."""
         raise NotImplementedError(f"the {self.name} backend does not fuse the metrics")
 
 
@@ -149,16 +150,19 @@ class OpenVinoRunner(Runner):
             request.infer({0: batch})
             return np.array(request.get_output_tensor(0).data)  # a copy: the next infer reuses the buffer
 
-    def signed_top(self, image: np.ndarray) -> np.ndarray:
+    def fused_metrics(self, image: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         with self._lock:
-            request = self._request_for("signed_top", (1, *image.shape))
+            request = self._request_for("fused", (1, *image.shape))
             request.infer({0: np.ascontiguousarray(image[None])})
-            return np.array(request.get_output_tensor(0).data[0])
+            # copies: the next infer reuses the buffers
+            return np.array(request.get_output_tensor(0).data[0]), np.array(
+                request.get_output_tensor(1).data[0]
+            )
 
     @property
     def compiled_shapes(self) -> list[tuple[int, ...]]:
         """The frame shapes (1, H, W, 3) whose fused metrics graph is compiled and ready."""
-        return [shape for kind, shape in self._requests if kind == "signed_top"]
+        return [shape for kind, shape in self._requests if kind == "fused"]
 
     def _request_for(self, kind: str, shape: tuple[int, ...]):
         request = self._requests.get((kind, shape))
@@ -166,7 +170,7 @@ class OpenVinoRunner(Runner):
             if len(self._requests) >= self.MAX_SHAPES:
                 self._requests.pop(next(iter(self._requests)))
             model = self._model.clone()
-            if kind == "signed_top":
+            if kind == "fused":
                 height, width = shape[1:3]
                 model.reshape([1, 3, height, width])
                 model = self._fused_metrics_graph(model)
@@ -182,7 +186,8 @@ class OpenVinoRunner(Runner):
         return request
 
     def _fused_metrics_graph(self, model):
-        """The network between a 1 x H x W x 3 uint8 frame and its 1 x H x W signed top probability."""
+        """The network between a 1 x H x W x 3 uint8 frame and its 1 x H x W signed top probability and
+        class map."""
         ov = self._ov
         import openvino.opset13 as ops
         from openvino.preprocess import PrePostProcessor
@@ -208,10 +213,18 @@ class OpenVinoRunner(Runner):
             ops.slice(logits, np.array([1]), np.array([3]), np.array([1]), channel), channel, keep_dims=False
         )
         # argmax picks the first of equal values, so a tie with the background is background
-        signed = ops.select(ops.greater(vegetation, background), top, ops.negative(top))
+        is_vegetation = ops.greater(vegetation, background)
+        signed = ops.select(is_vegetation, top, ops.negative(top))
+        crop, weed = (
+            ops.squeeze(ops.slice(logits, np.array([c]), np.array([c + 1]), np.array([1]), channel), channel)
+            for c in (1, 2)
+        )
+        plant = ops.select(ops.greater(weed, crop), np.uint8(2), np.uint8(1))  # a tie is crop, as argmax
+        classes = ops.select(is_vegetation, plant, np.uint8(0))
         logits.get_tensor().set_names(set())
         signed.output(0).get_tensor().set_names({"signed_top"})
-        return ov.Model([ops.result(signed)], model.get_parameters(), "signed_top")
+        classes.output(0).get_tensor().set_names({"classes"})
+        return ov.Model([ops.result(signed), ops.result(classes)], model.get_parameters(), "fused_metrics")
 
 
 class OpenVinoFp32Runner(OpenVinoRunner):

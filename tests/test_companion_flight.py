@@ -241,11 +241,11 @@ class FlakySegmenter:
     def __init__(self, inner, fail_calls: set[int]):
         self.inner, self.fail_calls, self.calls = inner, fail_calls, 0
 
-    def metrics(self, rgb):
+    def analyse(self, rgb):
         self.calls += 1
         if self.calls in self.fail_calls:
             raise RuntimeError(f"injected inference failure on call {self.calls}")
-        return self.inner.metrics(rgb)
+        return self.inner.analyse(rgb)
 
 
 def fly_bounded(config: FlyConfig, *, segmenter=None, timeout_s: float = 150.0, stacks_after_s: float = 40.0):
@@ -337,6 +337,13 @@ def test_overfomo_mission_completes_with_one_record_per_frame(overfomo_flight):
     assert len(seqs) == len(set(seqs)) == result.frames > 20
     assert seqs == sorted(seqs)
     assert all(log.image_path(f).is_file() for f in log.frames)
+    # Each frame's class map is the one cr was counted on: its share of crop + weed pixels is the logged cr.
+    inferred = [f for f in log.frames if f["cr"] is not None]
+    assert len(inferred) > 20
+    for frame in inferred:
+        classes = log.load_classes(frame)
+        assert classes is not None and classes.dtype == np.uint8 and set(np.unique(classes)) <= {0, 1, 2}
+        assert float((classes > 0).mean()) == pytest.approx(frame["cr"], abs=1e-12), frame["seq"]
     kinds = [e["kind"] for e in log.events]
     assert "mission_finished" in kinds and kinds[-1] == "end"
     assert len(surveying(log.frames)) >= 10

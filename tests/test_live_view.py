@@ -1,11 +1,12 @@
 """The live view (companion.live_view, `overfomo watch`, `overfomo fly --live-view`):
 
-- following a flight log folder as it grows, and replaying it; each frame's image served;
+- following a flight log folder as it grows, and replaying it; each frame's image and the model's class map
+  over it served;
 - the token, and static paths that cannot leave the package's folder;
 - a page that connects and never reads does not delay publishing;
 - bad input: a bad listen address, a port in use, a folder that is not a flight log (exit 2, one line);
 - in headless Chromium, during a real lockstep flight with --live-view: the frame counter and the track grow,
-  the newest frame's cr on the page is the log's; a screenshot.
+  the newest frame's cr on the page is the log's, the model's class map is drawn over a frame; a screenshot.
 
 Chromium is Debian's `chromium` package; where it is missing the browser test skips, except in CI (CI=true),
 where it fails.
@@ -33,6 +34,7 @@ from sitl_fixtures import free_port
 
 from companion.flight_log import FlightLogWriter, read_flight_log
 from companion.live_feed import CLIENT_QUEUE_LENGTH, LiveFeed
+from companion.live_images import BACKGROUND_DIM, PAGE_IMAGE_WIDTH_PX, overlay
 from companion.live_server import TOKEN_COOKIE, LiveViewConfig, LiveViewServer, parse_listen
 from companion.live_view import serve_flight_log
 from mission.errors import UserError
@@ -76,6 +78,23 @@ def image(seq: int) -> np.ndarray:
     return np.full((48, 64, 3), seq * 20 % 256, np.uint8)
 
 
+def class_map(shape=(24, 32)) -> np.ndarray:
+    """Background on the left half, crop on the third quarter, weed on the last (as the model's half-size map)."""
+    classes = np.zeros(shape, np.uint8)
+    classes[:, shape[1] // 2 :] = 1
+    classes[:, 3 * shape[1] // 4 :] = 2
+    return classes
+
+
+def assert_overlay_columns(rgb: np.ndarray, grey: int) -> None:
+    """An overlay of `class_map` on a uniform grey frame: dimmed background, green crop, red weed."""
+    width = rgb.shape[1]
+    background, crop, weed = (rgb[:, int(width * f)].astype(int).mean(axis=0) for f in (0.2, 0.6, 0.9))
+    assert np.abs(background - grey * BACKGROUND_DIM).max() <= 6, background
+    assert crop[1] > crop[0] + 100 and crop[1] > crop[2] + 100, crop
+    assert weed[0] > weed[1] + 100 and weed[0] > weed[2] + 100, weed
+
+
 async def start_server(feed: LiveFeed, *, token: str | None = None) -> LiveViewServer:
     server = LiveViewServer(
         feed, LiveViewConfig(host="127.0.0.1", port=free_port(socket.SOCK_STREAM), token=token)
@@ -94,6 +113,12 @@ async def next_sse(response: aiohttp.ClientResponse, kind: str, timeout_s: float
                 event = line[len("event: ") :]
             elif line.startswith("data: ") and event == kind:
                 return json.loads(line[len("data: ") :])
+
+
+def jpeg_rgb(data: bytes) -> np.ndarray:
+    import cv2
+
+    return cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR)[:, :, ::-1]
 
 
 def raw_get(port: int, target: str) -> tuple[int, bytes]:
@@ -117,6 +142,21 @@ def test_listen_addresses():
     for bad in ("8080", "127.0.0.1", "127.0.0.1:0", "127.0.0.1:70000", "host.example:80", ":80", "1.2.3.4:x"):
         with pytest.raises(UserError, match="bad listen address"):
             parse_listen(bad)
+
+
+# --- pure: the overlay ----------------------------------------------------------------------------------------
+
+
+def test_the_overlay_lays_crop_green_and_weed_red_over_the_frame_at_the_pages_size():
+    frame = np.full((480, 640, 3), 120, np.uint8)
+    out = overlay(
+        frame, class_map((240, 320))
+    )  # the model's map at half the frame's size is stretched over it
+    assert out.shape == (PAGE_IMAGE_WIDTH_PX * 3 // 4, PAGE_IMAGE_WIDTH_PX, 3) and out.dtype == np.uint8
+    assert_overlay_columns(out, 120)
+    grey = overlay(np.full((48, 64), 200, np.uint8), class_map())  # a grey frame, smaller than the page's
+    assert grey.shape == (48, 64, 3)
+    assert_overlay_columns(grey, 200)
 
 
 # --- following a log, replaying it ----------------------------------------------------------------------------
@@ -146,14 +186,21 @@ def test_watch_replays_a_log_and_follows_it_as_it_grows(tmp_path):
                 assert snapshot["events"][0]["kind"] == "mission_start"
                 assert snapshot["layers"]["outline"] and len(snapshot["layers"]["path"]) == 4
                 assert snapshot["layers"]["law"] == {"kind": "overfomo", "nominal": 3.0, "q": 1.0}
-                await asyncio.to_thread(writer.write_frame, frame_record(3), image(3))  # the flight goes on
-                assert (await next_sse(stream, "frame"))["seq"] == 3
+                assert not snapshot["frames"][2]["classes"]  # written without a class map
+                await asyncio.to_thread(writer.write_frame, frame_record(3), image(3), class_map())  # goes on
+                frame3 = await next_sse(stream, "frame")
+                assert frame3["seq"] == 3 and frame3["image"] and frame3["classes"]
                 writer.event("end", "flight ended: mission complete", t=20.0)
                 assert (await next_sse(stream, "event"))["kind"] == "end"
             async with session.get(f"{url}frame/3") as response:
                 assert response.status == 200
                 assert await response.read() == (tmp_path / "log" / "frames" / "000003.png").read_bytes()
             async with session.get(f"{url}frame/99") as response:
+                assert response.status == 404
+            async with session.get(f"{url}overlay/3") as response:  # made here from the log's two files
+                assert response.status == 200 and response.content_type == "image/jpeg"
+                assert_overlay_columns(jpeg_rgb(await response.read()), 60)
+            async with session.get(f"{url}overlay/2") as response:  # this frame has no class map
                 assert response.status == 404
             async with session.get(url) as response:
                 assert response.status == 200 and "frame-count" in await response.text()
@@ -499,6 +546,8 @@ PAGE_STATE = """(() => !document.getElementById('frame-count') ? null : JSON.str
   segments: document.querySelectorAll('#track line').length,
   seq: document.getElementById('latest-seq').textContent,
   cr: document.getElementById('latest-cr').textContent,
+  overlay: document.getElementById('overlay-img').dataset.seq || null,
+  overlayWidth: document.getElementById('overlay-img').complete ? document.getElementById('overlay-img').naturalWidth : 0,
   status: document.getElementById('status').textContent}))()"""
 
 
@@ -559,17 +608,20 @@ def test_the_page_shows_the_flight_live_in_chromium(tmp_path):
             first = await until(browser, lambda s: s["count"] >= 2 and s["points"] >= 2, "two frames")
             # later: in the survey proper (this flight has about 60 frames), for a screenshot worth showing
             second = await until(browser, lambda s: s["count"] >= max(first["count"] + 3, 30), "more frames")
+            shown = await until(
+                browser, lambda s: s["overlay"] and s["overlayWidth"] > 0, "a segmentation overlay"
+            )
             shot = await browser.call("Page.captureScreenshot", format="png")
             screenshot.write_bytes(base64.b64decode(shot["data"]))
             result = await asyncio.wait_for(flight, 240)
-            return first, second, result
+            return first, second, shown, result
         finally:
             if stalled is not None:
                 stalled.close()
             await browser.close()
 
     try:
-        first, second, result = asyncio.run(scenario())
+        first, second, shown, result = asyncio.run(scenario())
     finally:
         bridge.stop()
     assert result.exit_code == EXIT_OK, result.outcome
@@ -580,6 +632,8 @@ def test_the_page_shows_the_flight_live_in_chromium(tmp_path):
     assert second["count"] <= len(log.frames)
     newest = next(f for f in log.frames if str(f["seq"]) == second["seq"])
     assert newest["cr"] is not None and second["cr"] == f"{newest['cr']:.4f}", (second, newest)
+    overlaid = next(f for f in log.frames if str(f["seq"]) == shown["overlay"])
+    assert overlaid["classes"] and shown["overlayWidth"] == PAGE_IMAGE_WIDTH_PX  # the model's map, drawn
     assert screenshot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and screenshot.stat().st_size > 10_000
     if os.environ.get("LIVE_VIEW_SCREENSHOT"):  # where to keep it (docs/live-view.png is one)
         shutil.copyfile(screenshot, os.environ["LIVE_VIEW_SCREENSHOT"])
@@ -588,7 +642,7 @@ def test_the_page_shows_the_flight_live_in_chromium(tmp_path):
 def test_fly_live_view_serves_pages_a_small_image_made_only_while_one_is_open(tmp_path):
     import cv2
 
-    from companion.live_view import PAGE_IMAGE_WIDTH_PX, LiveView
+    from companion.live_view import LiveView
 
     big = np.full((480, 640, 3), (200, 40, 10), np.uint8)
 
@@ -597,12 +651,22 @@ def test_fly_live_view_serves_pages_a_small_image_made_only_while_one_is_open(tm
         await view.start()
         writer = view.wrap(FlightLogWriter(tmp_path / "log", metadata()))
         try:
-            await asyncio.to_thread(writer.write_frame, frame_record(0), big)  # nobody watches yet
+            await asyncio.to_thread(writer.write_frame, frame_record(0), big, class_map())  # nobody watches
+            assert view.server.page_images.get(0) is None and view.server.page_overlays.get(0) is None
             async with aiohttp.ClientSession() as session:
                 async with session.get(f"{view.url}updates") as stream:
                     await next_sse(stream, "snapshot")
-                    await asyncio.to_thread(writer.write_frame, frame_record(1), big)
+                    await asyncio.to_thread(writer.write_frame, frame_record(1), big, class_map())
                     assert (await next_sse(stream, "frame"))["seq"] == 1
+                assert view.server.page_overlays.get(1) is not None  # made by the log's thread, once
+                for seq in (0, 1):  # from the log's files, and the page's copy
+                    async with session.get(f"{view.url}overlay/{seq}") as response:
+                        assert response.status == 200 and response.content_type == "image/jpeg"
+                        overlaid = jpeg_rgb(await response.read())
+                    assert overlaid.shape == (PAGE_IMAGE_WIDTH_PX * 3 // 4, PAGE_IMAGE_WIDTH_PX, 3)
+                    assert overlaid[:, 10].mean(axis=0) == pytest.approx(
+                        np.array((200, 40, 10)) * BACKGROUND_DIM, abs=8
+                    )
                 async with session.get(f"{view.url}frame/0") as response:  # the log's own file
                     assert response.content_type == "image/png"
                     assert await response.read() == (tmp_path / "log" / "frames" / "000000.png").read_bytes()

@@ -37,12 +37,12 @@ class SlowSegmenter:
     def __init__(self, inner, every: int, delay_s: float):
         self.inner, self.every, self.delay_s, self.calls, self.slowed = inner, every, delay_s, 0, 0
 
-    def metrics(self, rgb):
+    def analyse(self, rgb):
         self.calls += 1
         if self.calls % self.every == 0:
             self.slowed += 1
             time.sleep(self.delay_s)
-        return self.inner.metrics(rgb)
+        return self.inner.analyse(rgb)
 
 
 def wait_until(condition, timeout_s: float = 10.0) -> None:

@@ -130,6 +130,11 @@ def test_sizes_off_the_stride_are_padded_and_cropped_back(tiny_model, backend):
     cr, cl = segmenter.metrics(odd)
     assert (cr, cl) == pytest.approx(frame_metrics(probs), abs=1e-4)  # the fused metrics crop the padding too
     assert 0.0 <= cr <= 1.0 and 1 / 3 <= cl <= 1.0
+    # The class map the companion logs: the argmax, cropped as cr was, and cr is its share of plants exactly.
+    analysis = segmenter.analyse(odd)
+    assert analysis.classes.shape == (45, 61) and analysis.classes.dtype == np.uint8
+    assert float((analysis.classes > 0).mean()) == analysis.cr == cr
+    assert (analysis.classes == probs.argmax(axis=2)).mean() > 0.99  # fp rounding may flip a near tie
 
 
 @pytest.mark.parametrize(
@@ -197,6 +202,9 @@ def test_metrics_at_the_onboard_resolution(tiny_model, tmp_path, frame):
     assert half.metrics(frame) == pytest.approx(frame_metrics(full.probabilities(small)))
     assert full.metrics(frame) == pytest.approx(frame_metrics(full.probabilities(frame)))
     assert half.probabilities(frame).shape == (48, 64, 3)  # probabilities stay at full resolution
+    # the class map is the one the metrics were counted on: at the onboard resolution
+    assert half.analyse(frame).classes.shape == (24, 32)
+    assert np.array_equal(half.analyse(frame).classes, full.probabilities(small).argmax(axis=2))
 
 
 def test_the_shipped_default_model_segments_a_synthetic_frame():

@@ -112,7 +112,7 @@ function setBar(id, value, max) {
   $(id).style.width = value == null ? "0" : `${Math.max(0, Math.min(1, value / max)) * 100}%`;
   $(id + "-value").textContent = fmt(value, 4);
 }
-let shownImage = null;
+let shownImage = null, shownOverlay = null;
 function drawNewest() {
   $("frame-count").textContent = String(state.frames.length);
   const f = state.frames[state.frames.length - 1];
@@ -130,6 +130,17 @@ function drawNewest() {
   if (newestWithImage && newestWithImage.seq !== shownImage) {
     shownImage = newestWithImage.seq;
     $("frame-img").src = `frame/${newestWithImage.seq}`;
+  }
+  // The model's class map over the newest frame that has one (the same frame as the camera's where it has).
+  const newestWithClasses = [...state.frames].reverse().find((fr) => fr.image && fr.classes);
+  if (newestWithClasses && newestWithClasses.seq !== shownOverlay) {
+    shownOverlay = newestWithClasses.seq;
+    const img = $("overlay-img");
+    img.hidden = false;
+    $("overlay-bars").hidden = true;
+    img.dataset.seq = String(newestWithClasses.seq);
+    img.src = `overlay/${newestWithClasses.seq}`;
+    $("overlay-seq").textContent = `(seq ${newestWithClasses.seq}, cr ${fmt(newestWithClasses.cr, 4)})`;
   }
 }
 
