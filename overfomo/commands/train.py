@@ -312,8 +312,10 @@ def _quantize(args, command: str) -> int:
     segmenter = Segmenter.load(args.quantize, "onnxruntime")  # checks NAME.onnx before any long work
     frames = [image for image, _ in cut_frames(_held_out_rasters(args, "--quantize"), max_frames=16)]
     result = quantize_model(segmenter, frames, source=command)
+    kept = f"{' and '.join(result.fp32_scope)} kept in fp32" if result.fp32_scope else "whole network int8"
     print(
-        f"wrote {result.path} (+ .bin), calibrated on {result.frames} frames x {len(result.blur_px)} blur lengths"
+        f"wrote {result.path} (+ .bin), calibrated on {result.frames} frames x {len(result.blur_px)} blur lengths; "
+        f"{kept}, labels agree with fp32 on {100 * result.label_agreement:.2f} % of the calibration pixels"
     )
     return 0
 
