@@ -37,13 +37,14 @@ from ground_tools.register_match import (
     read_grey,
 )
 from ground_tools.register_pairs import candidate_pairs, footprint
-from ground_tools.register_solve import apply_correction, solve_poses
+from ground_tools.register_solve import GroundAnchor, apply_correction, solve_poses
 from mission.progress import ProgressCallback, no_progress
 
 # The registration's public names, wherever each step lives: callers import them from here.
 __all__ = [
     "DEFAULT_GNSS_SIGMA_M",
     "Features",
+    "GroundAnchor",
     "PairMatch",
     "Registration",
     "RegistrationConfig",
@@ -71,6 +72,7 @@ class Registration:
     fallback: list[int]  # frames no verified pair reached: left at their geotags
     pairs_tried: int = 0
     pairs_matched: int = 0
+    anchors: int = 0  # ground control point observations in the solve
     skipped: str | None = None  # why registration did not run at all
     seconds: dict[str, float] = field(default_factory=dict)
 
@@ -81,6 +83,11 @@ class Registration:
             f"registered {len(self.poses) - len(self.fallback)} of {len(self.poses)} frames "
             f"({self.pairs_matched} of {self.pairs_tried} candidate pairs matched); "
             f"{len(self.fallback)} frame(s) with too few matches kept their geotags"
+            + (
+                f"; tied to the ground by {self.anchors} ground control point observation(s)"
+                if self.anchors
+                else ""
+            )
         )
 
 
@@ -94,15 +101,17 @@ def register_frames(
     height: int,
     config: RegistrationConfig,
     *,
+    anchors: Sequence[GroundAnchor] = (),
     progress: ProgressCallback = no_progress,
 ) -> Registration:
-    """Register frames given their geotag poses and a loader of their images (None: unreadable)."""
+    """Register frames given their geotag poses and a loader of their images (None: unreadable), and the
+    ground control points seen in them (`anchors`, ground_tools/gcp.py), which tie the block to the ground."""
 
     poses = list(poses)
     margin = config.margin_m()
     t0 = time.perf_counter()
     pairs = candidate_pairs(poses, width, height, margin_m=margin)
-    if not pairs:
+    if not pairs and not anchors:
         reason = (
             f"no two of the {len(poses)} frames overlap (by geotag, with a {margin:.1f} m margin for the "
             f"GNSS error); placed every frame at its geotag"
@@ -127,9 +136,9 @@ def register_frames(
                 matches.append(match)
         progress("matching", done, len(pairs))
     t2 = time.perf_counter()
-    linked = {k for m in matches for k in (m.i, m.j)}
+    linked = {k for m in matches for k in (m.i, m.j)} | {a.frame for a in anchors}
     fallback = [k for k in range(len(poses)) if k not in linked]
-    if not matches:
+    if not matches and not anchors:
         return Registration(
             poses=poses,
             fallback=fallback,
@@ -138,7 +147,7 @@ def register_frames(
             f"frames?); placed every frame at its geotag",
         )
     progress("solving", 0, 1)
-    solved, _ = solve_poses(poses, matches, width, height, config)
+    solved, _ = solve_poses(poses, matches, width, height, config, anchors)
     progress("solving", 1, 1)
     t3 = time.perf_counter()
     return Registration(
@@ -146,6 +155,7 @@ def register_frames(
         fallback=fallback,
         pairs_tried=len(pairs),
         pairs_matched=len(matches),
+        anchors=len(anchors),
         seconds={"features": t1 - t0, "matching": t2 - t1, "solving": t3 - t2},
     )
 

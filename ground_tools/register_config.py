@@ -13,6 +13,7 @@ class RegistrationConfig:
     yaw_sigma_deg: float = 1.0  # the heading's accuracy (EKF); it sets the block's rotation: GNSS barely can
     scale_sigma: float = 0.02  # the altitude's relative accuracy (barometer: 20 cm at 10 m)
     match_sigma_px: float = 1.0  # a verified match's accuracy
+    gcp_sigma_m: float = 0.03  # a ground control point's: surveyed by RTK, clicked in the frame
     max_features: int = 500
     coarse_features: int = 150  # a pair's similarity is first sought for this many of frame i's features
     guided_candidates: int = 4  # then each feature is matched among this many neighbours where it lands

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from companion.perception import DEFAULT_MODEL, load_segmenter
 from ground_tools.frames import mission_frames
+from ground_tools.gcp import GcpList
 from ground_tools.geotiff import Mosaic
 from ground_tools.score_grid import check_overlap, field_bounds_in, load_field_rasters
 from ground_tools.scoring import (
@@ -58,6 +59,7 @@ class ScoreRun:
     ssim: bool = True
     display_maps: bool = False  # also write DISPLAY_MAPS_FILE (the evaluation's report draws from it)
     title: str = ""
+    gcps: GcpList | None = None  # ground control points for stitching a log (ground_tools/gcp.py)
 
 
 def run_score(
@@ -82,7 +84,7 @@ def run_score(
         if not (source / FRAMES_FILE).exists():
             raise UserError(f"{source} is neither a flight log (no {FRAMES_FILE}) nor a mosaic GeoTIFF")
         flight = read_flight_log(source)
-        stitched = stitch_log(source, progress=progress)
+        stitched = stitch_log(source, gcps=run.gcps, progress=progress)
         problems += stitched.problems
         frames_used = stitched.frames_used
         mosaic = Mosaic(rgb=stitched.canvas.rgb, covered=stitched.canvas.covered, grid=stitched.grid, tags={})

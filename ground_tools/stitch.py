@@ -25,7 +25,8 @@ from mission.geodesy import WGS84, raster_crs_for, transformer
 from mission.progress import ProgressCallback, no_progress
 
 if TYPE_CHECKING:
-    from ground_tools.register import Registration
+    from ground_tools.gcp import GcpList
+    from ground_tools.register import GroundAnchor, Registration
 
 log = logging.getLogger(__name__)
 
@@ -57,6 +58,7 @@ def stitch_log(
     survey_only: bool = True,
     register: bool = True,
     gnss_sigma_m: float | None = None,
+    gcps: GcpList | None = None,
     progress: ProgressCallback = no_progress,
 ) -> StitchResult:
     """Stitch a flight log folder. Frames with a missing image or geotag, or taken more than
@@ -64,7 +66,8 @@ def stitch_log(
     `problems`. With `survey_only`, only the frames between the companion's mission_start and
     mission_finished events are used (not the transit home at cruise speed). The grid is trimmed to the
     pixels the frames covered. With `register`, the geotags are corrected first (register.py), taking
-    them as good to `gnss_sigma_m` (default: the log's metadata `gnss.sigma_m`, else 2 m)."""
+    them as good to `gnss_sigma_m` (default: the log's metadata `gnss.sigma_m`, else 2 m), and tied to the
+    ground by the ground control points `gcps` where given (ground_tools/gcp.py)."""
     from companion.flight_log import read_flight_log
 
     flight = read_flight_log(folder)
@@ -108,8 +111,16 @@ def stitch_log(
             f"none of the {len(usable)} frame images of {folder} is on disk (was {folder}/frames "
             f"moved or deleted?)"
         )
+    if gcps is not None and not register:
+        raise UserError("ground control points are used by registration: drop --no-register to use them")
     registration = None
-    if register and gnss_sigma_m is None and geotags_exact_in_log(flight.metadata, camera.gsd_m):
+    anchors = _anchors(gcps, usable, crs, camera, problems) if gcps is not None else []
+    if (
+        register
+        and gnss_sigma_m is None
+        and not anchors
+        and geotags_exact_in_log(flight.metadata, camera.gsd_m)
+    ):
         # Exact geotags (a simulator without GNSS noise) need no correction, and registering them only adds
         # the matches' own error.
         log.info(
@@ -120,7 +131,7 @@ def stitch_log(
         register = False
     if register:
         registration = _register(
-            flight, usable, camera, gnss_sigma_m or gnss_sigma_of_log(flight.metadata), progress
+            flight, usable, camera, gnss_sigma_m or gnss_sigma_of_log(flight.metadata), anchors, progress
         )
         usable = [(record, pose) for (record, _), pose in zip(usable, registration.poses, strict=True)]
         if registration.skipped:
@@ -193,6 +204,7 @@ def _register(
     usable: list[tuple[dict, FramePose]],
     camera: CameraModel,
     gnss_sigma_m: float,
+    anchors: list[GroundAnchor],
     progress: ProgressCallback,
 ) -> Registration:
     from ground_tools.register import RegistrationConfig, read_grey, register_frames
@@ -203,7 +215,44 @@ def _register(
         camera.width_px,
         camera.height_px,
         RegistrationConfig(gnss_sigma_m=gnss_sigma_m),
+        anchors=anchors,
         progress=progress,
     )
     log.debug("%s: %s", flight.folder, registration.summary())
     return registration
+
+
+def _anchors(
+    gcps: GcpList, usable: list[tuple[dict, FramePose]], crs, camera: CameraModel, problems: list[str]
+) -> list[GroundAnchor]:
+    """The ground control points' observations in the frames being stitched, as registration's anchors;
+    those in no such frame (or off its image) go to `problems`, and none at all is a UserError."""
+    from ground_tools.register import GroundAnchor
+
+    frame_of = {Path(record["image"]).name: k for k, (record, _) in enumerate(usable)}
+    anchors, elsewhere, off_image = [], [], 0
+    for observation, east, north in gcps.in_crs(crs):
+        k = frame_of.get(observation.image)
+        if k is None:
+            elsewhere.append(observation.image)
+        elif not (
+            -0.5 <= observation.x_px <= camera.width_px - 0.5
+            and -0.5 <= observation.y_px <= camera.height_px - 0.5
+        ):
+            off_image += 1
+        else:
+            anchors.append(GroundAnchor(k, observation.x_px, observation.y_px, east, north))
+    if not anchors:
+        first = f" (first: {elsewhere[0]})" if elsewhere else ""
+        raise UserError(
+            f"none of the {len(gcps.observations)} ground control point observations is in a frame of this "
+            f"survey{first}: image_name must be a frame's file name in the log's frames/ folder"
+        )
+    if elsewhere:
+        problems.append(
+            f"{len(elsewhere)} ground control point observation(s) name frames this survey does not use "
+            f"(first: {elsewhere[0]}); left them out"
+        )
+    if off_image:
+        problems.append(f"{off_image} ground control point observation(s) lie off their image; left them out")
+    return anchors

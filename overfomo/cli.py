@@ -23,6 +23,7 @@ COMMAND_MODULES = (
     "overfomo.commands.sitl",
     "overfomo.commands.fly",
     "overfomo.commands.stitch",
+    "overfomo.commands.gcp",
     "overfomo.commands.score",
     "overfomo.commands.frame_iou",
     "overfomo.commands.watch",

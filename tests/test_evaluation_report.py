@@ -1,5 +1,5 @@
 """The evaluation's paired statistics and figures, from a synthetic results table (nothing flies), and the
-`overfomo evaluate` flags that need no flight: --report-only and --gps-noise."""
+`overfomo evaluate` flags that need no flight: --report-only, --gps-noise and --gcps."""
 
 from __future__ import annotations
 
@@ -182,6 +182,7 @@ def test_pareto_front():
             ["--fields", "synth:2", "--out", "{tmp}/e", "--gps-noise", "lots"],
             "--gps-noise must be a non-negative",
         ),
+        (["--fields", "synth:2", "--out", "{tmp}/e", "--gcps", "12"], "--gcps must be 0 to 9"),
     ],
 )
 def test_bad_evaluate_input_is_one_line_and_exit_2_with_nothing_written(tmp_path, args, message):

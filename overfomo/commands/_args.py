@@ -49,3 +49,10 @@ def positive_number(text: str, option: str) -> float:
     if values is None or len(values) != 1 or not values[0] > 0:
         raise UserError(f"{option} must be a positive number, got {text!r}")
     return values[0]
+
+
+def non_negative_number(text: str, option: str) -> float:
+    values = split_numbers(text)
+    if values is None or len(values) != 1 or not values[0] >= 0:
+        raise UserError(f"{option} must be a number of at least 0, got {text!r}")
+    return values[0]

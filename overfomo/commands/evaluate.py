@@ -90,6 +90,15 @@ def register(subparsers) -> None:
         "--gps-noise` (default 0: exact geotags, as the paper's AirSim)",
     )
     p.add_argument(
+        "--gcps",
+        type=int,
+        default=0,
+        metavar="MARKERS",
+        help="lay this many ground control points over each simulated flight, marked from its true poses "
+        "(`overfomo gcp`), and stitch with them: with --gps-noise they remove the flight's common GNSS "
+        "error, as a crew's surveyed markers do (default 0: none)",
+    )
+    p.add_argument(
         "--jobs",
         type=int,
         default=None,
@@ -168,6 +177,7 @@ def run(args: argparse.Namespace) -> int:
     config = EvalConfig(
         out=args.out,
         gps_noise_m=parse_gps_noise(args.gps_noise),
+        gcp_markers=args.gcps,
         fields=args.fields or list(DEFAULT_FIELDS),
         speeds=args.speeds,
         q=args.q,

@@ -53,10 +53,19 @@ def register(subparsers) -> None:
         metavar="METRES",
         help="the geotags' horizontal accuracy, 1 sigma (default: the log's gnss.sigma_m, else 2)",
     )
+    parser.add_argument(
+        "--gcp",
+        type=Path,
+        metavar="FILE",
+        help="ground control points seen in the frames, as OpenDroneMap's gcp_list.txt (a CRS line, then "
+        "geo_x geo_y geo_z im_x im_y image_name [name] per observation): they tie the registered mosaic to "
+        "the ground, removing the flight's common GNSS error (`overfomo gcp` makes one for a simulated flight)",
+    )
     parser.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    from ground_tools.gcp import read_gcp_list
     from ground_tools.geotiff import write_mosaic
     from ground_tools.stitch import stitch_log
     from overfomo.commands._args import positive_number
@@ -69,6 +78,7 @@ def run(args: argparse.Namespace) -> int:
     if not 0 <= args.altitude_tolerance <= 10:
         raise UserError(f"--altitude-tolerance must be in [0, 10], got {args.altitude_tolerance}")
     gnss_sigma = positive_number(args.gnss_sigma, "--gnss-sigma") if args.gnss_sigma is not None else None
+    gcps = read_gcp_list(args.gcp) if args.gcp is not None else None
     with TqdmProgress(unit="frame", leave=False) as progress:
         result = stitch_log(
             args.log,
@@ -76,6 +86,7 @@ def run(args: argparse.Namespace) -> int:
             survey_only=not args.all_frames,
             register=not args.no_register,
             gnss_sigma_m=gnss_sigma,
+            gcps=gcps,
             progress=progress,
         )
     grid = result.grid

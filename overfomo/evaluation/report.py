@@ -268,6 +268,11 @@ def write_evaluation_report(
         intro.append(
             f"Geotags with simulated GNSS noise of {config.gps_noise_m:g} m (registered by the stitcher)."
         )
+    if config.gcp_markers:
+        intro.append(
+            f"Each mosaic tied to the ground by {config.gcp_markers} ground control points marked from the "
+            "flight's true poses."
+        )
     intro.append(
         "IoU is over the field outline with pixels no frame covered counted as background; flight "
         "time is the mission's (start to finish) in simulated seconds. Mean ± std over fields."

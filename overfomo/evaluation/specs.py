@@ -161,6 +161,9 @@ class EvalConfig:
     # Standard deviation of the simulated vehicle's GNSS error (`overfomo sitl --gps-noise`); 0: exact
     # geotags, as the paper's AirSim.
     gps_noise_m: float = 0.0
+    # Ground control points laid over each simulated flight and marked from its true poses (`overfomo gcp`);
+    # 0: none. With GNSS noise they tie each mosaic to the ground, as a crew's surveyed markers do.
+    gcp_markers: int = 0
     title: str = "OverFOMO evaluation"
     ray: RaySettings | None = None  # None: flights in threads here (`jobs` at a time)
 
@@ -201,6 +204,8 @@ class EvalConfig:
             and self.gps_noise_m >= 0
         ):
             raise UserError(f"--gps-noise must be a non-negative number of metres, got {self.gps_noise_m!r}")
+        if not (isinstance(self.gcp_markers, int) and 0 <= self.gcp_markers <= 9):
+            raise UserError(f"--gcps must be 0 to 9 markers, got {self.gcp_markers!r}")
         if self.out.exists() and not self.out.is_dir():
             raise UserError(f"--out {self.out} exists and is not a folder")
 

@@ -267,6 +267,13 @@ def flight_stage(spec: FlightSpec, ctx: EvalContext) -> FlightResult:
         log_dir = ctx.fly(spec, ctx)
     if ctx.stop.is_set():
         raise KeyboardInterrupt
+    gcps = None
+    if ctx.config.gcp_markers:
+        from ground_tools.gcp import format_gcp_list, gcps_from_truth
+        from mission.files import write_bytes_atomic
+
+        gcps = gcps_from_truth(log_dir, markers=ctx.config.gcp_markers, seed=gnss_seed(spec.field))
+        write_bytes_atomic(log_dir.parent / "gcp_list.txt", format_gcp_list(gcps).encode())
     summary = run_score(
         ScoreRun(
             source=log_dir,
@@ -278,6 +285,7 @@ def flight_stage(spec: FlightSpec, ctx: EvalContext) -> FlightResult:
             display_maps=not spec.ideal
             and spec.speed == comparison_speed(ctx.config.speeds, ctx.config.ssim_speed),
             title=f"{spec.field}: {spec.key}",
+            gcps=gcps,
         ),
         segmenter=ctx.segmenter,
     )
