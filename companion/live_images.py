@@ -16,7 +16,9 @@ PAGE_IMAGE_WIDTH_PX = 320
 PAGE_IMAGE_QUALITY = 80  # JPEG
 OVERLAY_OPACITY = 0.6  # of the class colour over a crop or weed pixel
 BACKGROUND_DIM = 0.55  # what is left of a background pixel's brightness, so that the plants stand out
-_CLASS_COLOURS = LABEL_COLOURS.astype(np.float32)  # WeedMap's: green crop, red weed
+# class id -> WeedMap's colour (green crop, red weed), as an OpenCV lookup table over the three channels
+_COLOUR_TABLE = np.zeros((1, 256, 3), np.uint8)
+_COLOUR_TABLE[0, : len(LABEL_COLOURS)] = LABEL_COLOURS.astype(np.uint8)
 
 
 def _page_size(image: np.ndarray) -> tuple[int, int]:
@@ -52,19 +54,19 @@ def page_image(image: np.ndarray) -> bytes | None:
 def overlay(image: np.ndarray, classes: np.ndarray) -> np.ndarray:
     """The frame (RGB, any size) with the class map (uint8 0 background, 1 crop, 2 weed, any size: it is
     stretched over the frame by nearest neighbour) laid over it, at the page's size: crop green, weed red,
-    background dimmed."""
+    background dimmed. uint8 arithmetic in OpenCV throughout: it runs in the flight log's thread."""
     import cv2
 
-    small = _small(image if image.ndim == 3 else np.repeat(image[:, :, None], 3, axis=2))
+    small = _small(image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2RGB))
     height, width = small.shape[:2]
     labels = cv2.resize(
-        np.clip(classes, 0, 2).astype(np.uint8), (width, height), interpolation=cv2.INTER_NEAREST
+        np.minimum(classes, 2).astype(np.uint8), (width, height), interpolation=cv2.INTER_NEAREST
     )
-    out = small.astype(np.float32)
-    plants = labels > 0
-    out[~plants] *= BACKGROUND_DIM
-    out[plants] = (1 - OVERLAY_OPACITY) * out[plants] + OVERLAY_OPACITY * _CLASS_COLOURS[labels[plants]]
-    return np.clip(out + 0.5, 0, 255).astype(np.uint8)
+    colours = cv2.LUT(cv2.merge([labels, labels, labels]), _COLOUR_TABLE)
+    tinted = cv2.addWeighted(small, 1 - OVERLAY_OPACITY, colours, OVERLAY_OPACITY, 0.0)
+    out = cv2.convertScaleAbs(small, alpha=BACKGROUND_DIM)
+    cv2.copyTo(tinted, labels, out)  # the plants tinted where the class is not background
+    return out
 
 
 def overlay_image(image: np.ndarray, classes: np.ndarray) -> bytes | None:

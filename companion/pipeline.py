@@ -229,6 +229,8 @@ class FramePipeline:
         for key in ("lat", "lon", "alt", "yaw", "speed"):
             if key in frame.header:
                 record[f"true_{key}"] = frame.header[key]
+        if "blur_px" in frame.header:  # the motion blur the simulator rendered the frame with
+            record["blur_px"] = frame.header["blur_px"]
         if self.writer is not None:
             try:
                 await asyncio.get_running_loop().run_in_executor(

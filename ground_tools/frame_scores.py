@@ -6,8 +6,9 @@ orthomosaic: reduced to the camera's GSD with the project's one label rule (miss
 covering most of a camera pixel; label 255, outside a twin's outline, is background), then sampled at the
 frame's TRUE pose (the bridge's camera header that the companion logs as `true_lat`, `true_lon`,
 `true_alt`, `true_yaw`) through the emulator's footprint (mission.footprint.frame_to_raster), nearest pixel;
-off the raster is background. A frame's blur length is the bridge's: `frame_blur_px` at the frame's true
-speed and altitude, 0 for a flight the bridge rendered without blur (the evaluation's ideal flight).
+off the raster is background. A frame's blur length is the bridge's: the `blur_px` of its camera header, as
+the companion logs it; in older logs `frame_blur_px` at the frame's true speed and altitude, 0 for a flight
+the bridge rendered without blur (the evaluation's ideal flight, read from sitl.log's command line).
 
 Per frame the records keep the intersections and unions of crop and weed, so that the aggregation can pool
 them (sum of intersections / sum of unions): per-frame weed IoU is noisy on frames with few weed pixels.
@@ -147,6 +148,13 @@ class BlurSetting:
     source: str = "the bridge's default"
 
 
+def _logged_blur_px(record: dict) -> float | None:
+    """The blur the bridge's camera header gave the frame, as the companion logs it (`blur_px`); None in
+    logs from before it was logged."""
+    value = record.get("blur_px")
+    return float(value) if isinstance(value, int | float) and math.isfinite(value) else None
+
+
 def frame_blur_length(pose: TruePose, camera: CameraModel, setting: BlurSetting) -> float:
     """The blur length the bridge rendered a frame with, in px: 0 for a flight flown without blur."""
     if not setting.blur:
@@ -255,7 +263,9 @@ def score_flight(
                 nominal_mps=nominal,
                 seq=int(record.get("seq", -1)),
                 speed_mps=pose.speed_mps,
-                blur_px=frame_blur_length(pose, camera, blur),
+                blur_px=logged_blur
+                if (logged_blur := _logged_blur_px(record)) is not None
+                else frame_blur_length(pose, camera, blur),
                 true_cr=vegetation_share(expected),
                 **overlap_counts(predicted, expected),
             )

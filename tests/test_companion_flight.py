@@ -344,6 +344,8 @@ def test_overfomo_mission_completes_with_one_record_per_frame(overfomo_flight):
         classes = log.load_classes(frame)
         assert classes is not None and classes.dtype == np.uint8 and set(np.unique(classes)) <= {0, 1, 2}
         assert float((classes > 0).mean()) == pytest.approx(frame["cr"], abs=1e-12), frame["seq"]
+    # the blur the bridge rendered each frame with, from its camera header (the paper's law: at least 1 px)
+    assert all(f["blur_px"] >= 1.0 for f in log.frames if f.get("image"))
     kinds = [e["kind"] for e in log.events]
     assert "mission_finished" in kinds and kinds[-1] == "end"
     assert len(surveying(log.frames)) >= 10

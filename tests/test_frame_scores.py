@@ -157,6 +157,23 @@ def test_a_frames_blur_is_the_bridges(painted, tmp_path):
     assert cases[BlurSetting()] == 5.0
 
 
+def test_a_logged_blur_is_the_frames_whatever_the_setting(painted, tmp_path):
+    # The companion logs the bridge's camera header's blur_px: that is the blur the frame was rendered with.
+    camera = CameraModel()
+    truth = FieldTruth.from_field_dir(painted.folder, camera)
+    log = with_true_pose(write_flight(tmp_path / "log", painted, speed=4.0, poses=centre_poses(painted)[:2]))
+    path = log / "frames.jsonl"
+    records = [json.loads(line) for line in path.read_text().splitlines()]
+    for record, blur in zip(records, (2.5, 0.0), strict=True):
+        record["blur_px"] = blur
+    path.write_text("".join(json.dumps(r) + "\n" for r in records))
+    flight = read_flight_log(log)
+    scores = score_flight(
+        flight, survey_frames(flight, camera), truth, PaletteSegmenter(), flight_name="f", blur=BlurSetting()
+    )
+    assert [s.blur_px for s in scores] == [2.5, 0.0]
+
+
 def test_the_blur_setting_comes_from_the_bridges_command_line(tmp_path):
     from overfomo.commands.frame_iou import bridge_blur
 
