@@ -33,6 +33,8 @@ STATE_BURST = (
     "HEARTBEAT",
     "EXTENDED_SYS_STATE",
     "MISSION_CURRENT",
+    "SYS_STATUS",  # the battery, which the companion's guards decide on, at the frame's instant too
+    "BATTERY_STATUS",
     "LOCAL_POSITION_NED",
     "ATTITUDE",
     "VFR_HUD",
@@ -131,7 +133,7 @@ class AutopilotProtocol:
 
     def send_state_now(self) -> None:
         """A burst of the state a client decides on, after a lockstep frame, so that its view matches the frame:
-        mode and armed state, landed state, mission progress, then the pose, GLOBAL_POSITION_INT last (a
+        mode and armed state, landed state, mission progress, the battery, then the pose, GLOBAL_POSITION_INT last (a
         client that has the position at the frame's time has everything before it too)."""
         for name in STATE_BURST:
             self.send_all(self.telemetry.build(name))
