@@ -46,18 +46,16 @@ def _small(image: np.ndarray) -> np.ndarray:
     return cv2.resize(image, size, interpolation=cv2.INTER_AREA)
 
 
-def page_image(image: np.ndarray) -> bytes | None:
-    """A frame (RGB, or grey) as the page shows it: small, JPEG."""
-    return _jpeg(_small(image))
-
-
-def overlay(image: np.ndarray, classes: np.ndarray) -> np.ndarray:
-    """The frame (RGB, any size) with the class map (uint8 0 background, 1 crop, 2 weed, any size: it is
-    stretched over the frame by nearest neighbour) laid over it, at the page's size: crop green, weed red,
-    background dimmed. uint8 arithmetic in OpenCV throughout: it runs in the flight log's thread."""
+def _rgb(image: np.ndarray) -> np.ndarray:
     import cv2
 
-    small = _small(image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2RGB))
+    return image if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2RGB)
+
+
+def _tint(small: np.ndarray, classes: np.ndarray) -> np.ndarray:
+    """The class map laid over a frame already at the page's size (see `overlay`)."""
+    import cv2
+
     height, width = small.shape[:2]
     labels = cv2.resize(
         np.minimum(classes, 2).astype(np.uint8), (width, height), interpolation=cv2.INTER_NEAREST
@@ -69,6 +67,20 @@ def overlay(image: np.ndarray, classes: np.ndarray) -> np.ndarray:
     return out
 
 
+def overlay(image: np.ndarray, classes: np.ndarray) -> np.ndarray:
+    """The frame (RGB, or grey; any size) with the class map (uint8 0 background, 1 crop, 2 weed, any size:
+    it is stretched over the frame by nearest neighbour) laid over it, at the page's size: crop green, weed
+    red, background dimmed. uint8 arithmetic in OpenCV throughout: it runs in the flight log's thread."""
+    return _tint(_rgb(_small(image)), classes)
+
+
 def overlay_image(image: np.ndarray, classes: np.ndarray) -> bytes | None:
     """`overlay` as the page shows it: JPEG."""
     return _jpeg(overlay(image, classes))
+
+
+def page_pictures(image: np.ndarray, classes: np.ndarray | None) -> tuple[bytes | None, bytes | None]:
+    """A frame (RGB, or grey) as the page shows it, small, and `overlay_image` of it (None without a class
+    map): JPEGs, the frame shrunk once for both."""
+    small = _small(image)
+    return _jpeg(small), (_jpeg(_tint(_rgb(small), classes)) if classes is not None else None)

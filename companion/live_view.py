@@ -27,7 +27,7 @@ from pathlib import Path
 
 from companion.flight_log import EVENTS_FILE, FRAMES_FILE, METADATA_FILE
 from companion.live_feed import LiveFeed
-from companion.live_images import overlay_image, page_image
+from companion.live_images import page_pictures
 from companion.live_server import LiveViewConfig, LiveViewServer, parse_listen
 from mission.errors import UserError
 
@@ -80,8 +80,7 @@ class LiveLogWriter:
     def write_frame(self, record: dict, image, classes=None) -> dict:
         written = self.writer.write_frame(record, image, classes)
         watched = self.server is not None and self.server.pages_open > 0 and image is not None
-        small = page_image(image) if watched else None
-        overlaid = overlay_image(image, classes) if watched and classes is not None else None
+        small, overlaid = page_pictures(image, classes) if watched else (None, None)
         with contextlib.suppress(RuntimeError):  # the loop is closing: no page is left to show it
             self.loop.call_soon_threadsafe(self._publish, written, small, overlaid)
         return written

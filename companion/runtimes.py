@@ -206,19 +206,13 @@ class OpenVinoRunner(Runner):
         # the top softmax probability of logits / T is 1 / sum(exp((logits - max) / T))
         scaled = ops.multiply(ops.subtract(logits, highest), np.float32(1.0 / info.temperature))
         top = ops.divide(np.float32(1.0), ops.reduce_sum(ops.exp(scaled), channel, keep_dims=False))
-        background = ops.squeeze(
-            ops.slice(logits, np.array([0]), np.array([1]), np.array([1]), channel), channel
-        )
-        vegetation = ops.reduce_max(
-            ops.slice(logits, np.array([1]), np.array([3]), np.array([1]), channel), channel, keep_dims=False
+        background, crop, weed = (
+            ops.squeeze(ops.slice(logits, np.array([c]), np.array([c + 1]), np.array([1]), channel), channel)
+            for c in (0, 1, 2)
         )
         # argmax picks the first of equal values, so a tie with the background is background
-        is_vegetation = ops.greater(vegetation, background)
+        is_vegetation = ops.greater(ops.maximum(crop, weed), background)
         signed = ops.select(is_vegetation, top, ops.negative(top))
-        crop, weed = (
-            ops.squeeze(ops.slice(logits, np.array([c]), np.array([c + 1]), np.array([1]), channel), channel)
-            for c in (1, 2)
-        )
         plant = ops.select(ops.greater(weed, crop), np.uint8(2), np.uint8(1))  # a tie is crop, as argmax
         classes = ops.select(is_vegetation, plant, np.uint8(0))
         logits.get_tensor().set_names(set())

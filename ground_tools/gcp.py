@@ -56,9 +56,11 @@ class GcpList:
 
     def in_crs(self, crs) -> list[tuple[GcpObservation, float, float]]:
         """Each observation with its marker's (east, north) in `crs` (a pyproj CRS)."""
-        from pyproj import CRS, Transformer
+        from pyproj import CRS
 
-        transform = Transformer.from_crs(file_crs(self.crs), CRS.from_user_input(crs), always_xy=True)
+        from mission.geodesy import transformer
+
+        transform = transformer(file_crs(self.crs), CRS.from_user_input(crs))
         return [(o, *transform.transform(o.geo_x, o.geo_y)) for o in self.observations]
 
 
@@ -184,12 +186,12 @@ def observations_from_truth(
     centrally, at most `frames_per_marker`, and its pixel there plus a click's error: (marker index, image,
     x, y)."""
     rng = np.random.default_rng(seed)
+    to_pixel = [(image, np.linalg.inv(frame_to_ground(pose, width, height))) for image, pose in truths]
     out = []
     for index, (east, north) in enumerate(markers):
         seen = []
-        for image, pose in truths:
-            to_pixel = np.linalg.inv(frame_to_ground(pose, width, height))
-            x, y, _ = to_pixel @ np.array([east, north, 1.0])
+        for image, ground_to_pixel in to_pixel:
+            x, y, _ = ground_to_pixel @ np.array([east, north, 1.0])
             if border_px <= x <= width - 1 - border_px and border_px <= y <= height - 1 - border_px:
                 seen.append((math.hypot(x - (width - 1) / 2, y - (height - 1) / 2), image, x, y))
         for _, image, x, y in sorted(seen)[:frames_per_marker]:
