@@ -134,9 +134,10 @@ class Commander:
         if not self.armed:
             self._say(Text.warning("Takeoff denied: disarm and arm first"))
             return mavlink.MAV_RESULT_DENIED
-        if state.alt > 0.5 and self._took_off:
-            self._say(Text.warning("Takeoff denied: already in air"))
-            return mavlink.MAV_RESULT_DENIED
+        # Idempotent, as MAVLink asks: a take-off resent because its ack was lost must not fail the flight
+        # nor pull a vehicle that has moved on (mission, hold) back into AUTO.TAKEOFF.
+        if (state.alt > 0.5 and self._took_off) or self.navigator.mode == FlightMode.TAKEOFF:
+            return mavlink.MAV_RESULT_ACCEPTED
         return self.navigator.takeoff(state, alt_amsl)
 
     def set_mode(self, mode: FlightMode, state: PhysicalState) -> int:

@@ -232,6 +232,9 @@ def test_takeoff_hold_land_and_rtl_commands():
     assert commander.takeoff(vehicle.state) == ACCEPTED
     fly_until(vehicle, lambda v: v.navigator.mode == FlightMode.LOITER, limit_s=30)
     assert vehicle.state.alt == pytest.approx(vehicle.params["MIS_TAKEOFF_ALT"], abs=0.5)
+    # A take-off resent because its ack was lost: accepted, and the vehicle stays in the mode it is in.
+    assert commander.takeoff(vehicle.state) == ACCEPTED
+    assert vehicle.navigator.mode == FlightMode.LOITER
     assert commander.reposition(vehicle.state, *vehicle.frame.ned_to_wgs84(15.0, 0.0), 110.0, 3.0) == ACCEPTED
     fly_until(vehicle, lambda v: v.t > 30, limit_s=40)
     assert vehicle.state.north == pytest.approx(15.0, abs=0.3)
