@@ -28,6 +28,11 @@ and it is steered like a frame at the break-point; a lower cl than expected give
 The cl key points of this kind are offsets of the band: cl_lo - cl_mid is the mean deviation seen at the
 blur of nominal + q, cl_hi - cl_mid that at nominal - q.
 
+Headroom (any G-law kind, `headroom_mps = h` in the law file's [law] table; default q, the paper's symmetric
+band): the speed never rises above `nominal + min(h, q)`, while it may still fall to `nominal - q`. With
+h = 0 the law only ever slows down, over dense vegetation, and comes back to the nominal elsewhere: measured
+on the WeedMap twins, speeding up over sparse frames blurs the weeds they still hold (README, "Results").
+
 Smoothing (either G-law kind, `smoothing_frames = k` in the law file, 1 = off, the default): the G that
 moves the speed is the mean of the last k frames' G (fewer right after a start or a reset):
 `s_i = clip(s_{i-1} + q mean(G_{i-k+1} .. G_i), nominal - q, nominal + q)`. `G(cr, cl)` returns that mean
@@ -271,11 +276,22 @@ def check_speeds(nominal: float, q: float) -> tuple[float, float]:
     return float(nominal), float(q)
 
 
-def commanded_speed(prev: float, G: float, nominal: float, q: float) -> float:
-    """Paper eq. 10: s_i = clip(s_{i-1} + G q, nominal - q, nominal + q)."""
+def check_headroom(headroom: Any) -> float | None:
+    """How far above the nominal the law may command (None: q, the paper's band); a number >= 0."""
+    if headroom is None:
+        return None
+    if not (_is_number(headroom) and math.isfinite(headroom) and headroom >= 0):
+        raise LawConfigError(f"headroom must be a number of m/s >= 0, got {headroom!r}")
+    return float(headroom)
+
+
+def commanded_speed(prev: float, G: float, nominal: float, q: float, headroom: float | None = None) -> float:
+    """Paper eq. 10: s_i = clip(s_{i-1} + G q, nominal - q, nominal + q); with a headroom h the top is
+    nominal + min(h, q)."""
     prev = check_metric("previous speed", prev)
     G = check_metric("G", G)
-    return min(nominal + q, max(nominal - q, prev + G * q))
+    top = nominal + (q if headroom is None else min(headroom, q))
+    return min(top, max(nominal - q, prev + G * q))
 
 
 _PAPER = KeyPoints.paper()

@@ -10,7 +10,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from companion.g_law import ClExpectation, KeyPoints, LawConfigError, check_smoothing_frames, check_speeds
+from companion.g_law import (
+    ClExpectation,
+    KeyPoints,
+    LawConfigError,
+    check_headroom,
+    check_smoothing_frames,
+    check_speeds,
+)
 
 LAW_FORMAT_VERSION = 1
 CR_CONDITIONED_KIND = "overfomo-cr-conditioned"
@@ -22,7 +29,8 @@ LAW_KINDS = (*G_LAW_KINDS, "constant", "oracle")  # oracle: evaluation flights o
 class LawConfig:
     """What a law file holds. `calibration` records how the key points were obtained (method, model, fields,
     speeds, blur lengths, measured cl) and is kept verbatim. `cl_expectation` belongs to the cr-conditioned
-    kind only (and it needs one); `smoothing_frames` to the G-law kinds (1 = off)."""
+    kind only (and it needs one); `smoothing_frames` to the G-law kinds (1 = off); `headroom` (headroom_mps)
+    caps the speed at nominal + min(headroom, q), None: q, the paper's symmetric band (companion.g_law)."""
 
     kind: str = "overfomo"
     nominal: float = 3.0
@@ -31,12 +39,16 @@ class LawConfig:
     calibration: dict[str, Any] = field(default_factory=lambda: {"method": "paper"})
     smoothing_frames: int = 1
     cl_expectation: ClExpectation | None = None
+    headroom: float | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in LAW_KINDS:
             raise LawConfigError(f"unknown law kind {self.kind!r}; choose one of {', '.join(LAW_KINDS)}")
         check_speeds(self.nominal, self.q)
         check_smoothing_frames(self.smoothing_frames)
+        object.__setattr__(self, "headroom", check_headroom(self.headroom))
+        if self.headroom is not None and self.kind == "constant":
+            raise LawConfigError("headroom_mps is for the G-law kinds and the oracle, not constant")
         if self.smoothing_frames != 1 and self.kind not in G_LAW_KINDS:
             raise LawConfigError(
                 f"smoothing_frames is for the G-law kinds ({', '.join(G_LAW_KINDS)}), not {self.kind}"
@@ -54,6 +66,8 @@ class LawConfig:
         law: dict[str, Any] = {"kind": self.kind, "nominal_mps": self.nominal, "q_mps": self.q}
         if self.smoothing_frames != 1:
             law["smoothing_frames"] = self.smoothing_frames
+        if self.headroom is not None:
+            law["headroom_mps"] = self.headroom
         data: dict[str, Any] = {"format_version": LAW_FORMAT_VERSION, "law": law}
         if self.key_points is not None:
             data["key_points"] = self.key_points.as_dict()
@@ -73,7 +87,7 @@ class LawConfig:
             raise LawConfigError(
                 f"{source} has format_version {version!r}; this OverFOMO reads {LAW_FORMAT_VERSION}"
             )
-        unknown = set(law) - {"kind", "nominal_mps", "q_mps", "smoothing_frames"}
+        unknown = set(law) - {"kind", "nominal_mps", "q_mps", "smoothing_frames", "headroom_mps"}
         if unknown:  # a misspelt option would otherwise fly silently without its effect
             raise LawConfigError(f"{source}: unknown [law] entries: {', '.join(sorted(unknown))}")
         kind = law.get("kind", "overfomo")
@@ -108,6 +122,7 @@ class LawConfig:
                 calibration=calibration,
                 smoothing_frames=law.get("smoothing_frames", 1),
                 cl_expectation=expectation,
+                headroom=law.get("headroom_mps"),
             )
         except LawConfigError as exc:
             raise LawConfigError(f"{source}: {exc}") from None

@@ -1,7 +1,7 @@
 """The law file's I/O, and the one place that decides which law flies.
 
 A law file is TOML (companion/laws/paper.toml is one): `[law]` kind, nominal_mps, q_mps and optionally
-smoothing_frames; `[key_points]`; for kind "overfomo-cr-conditioned" also `[cl_expectation]` (cr and cl
+smoothing_frames and headroom_mps; `[key_points]`; for kind "overfomo-cr-conditioned" also `[cl_expectation]` (cr and cl
 knots); `[calibration]`, how the points were obtained (companion.law_config.LawConfig). `load_law` applies
 the command line's precedence and warns when measured key points fly at another speed than they were
 measured for.
@@ -51,6 +51,9 @@ _CR_CONDITIONED_HEADER = (
     "# through the [cl_expectation] knots; G = w1(cl_eff) g1(cr) + (1 - w1(cl_eff)) g2(cl_eff).\n"
 )
 _SMOOTHING_HEADER = "# smoothing_frames = k: the speed moves by q times the mean G of the last k frames.\n"
+_HEADROOM_HEADER = (
+    "# headroom_mps = h: the speed stays at or below nominal + min(h, q) (0: the law only slows down).\n"
+)
 
 
 def law_to_toml(config: LawConfig) -> str:
@@ -58,6 +61,7 @@ def law_to_toml(config: LawConfig) -> str:
 
     header = _HEADER + (_CR_CONDITIONED_HEADER if config.kind == CR_CONDITIONED_KIND else "")
     header += _SMOOTHING_HEADER if config.smoothing_frames != 1 else ""
+    header += _HEADROOM_HEADER if config.headroom is not None else ""
     return header + tomli_w.dumps(config.as_dict())
 
 
@@ -129,8 +133,9 @@ def load_law(
     q = q if q is not None else (config.q if config else DEFAULT_Q_MPS)
     if kind == "oracle":
         key_points = config.key_points if config is not None else None
+        headroom = config.headroom if config is not None else None
         return LoadedLaw(
-            OracleLaw(nominal=nominal, q=q, key_points=key_points),
+            OracleLaw(nominal=nominal, q=q, key_points=key_points, headroom=headroom),
             f"oracle: ground-truth cr, {source or 'paper'} cr key points (evaluation only)",
         )
     if config is None:

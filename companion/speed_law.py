@@ -14,6 +14,7 @@ from companion.g_law import (
     ClExpectation,
     KeyPoints,
     LawConfigError,
+    check_headroom,
     check_metric,
     check_smoothing_frames,
     check_speeds,
@@ -60,11 +61,13 @@ class OverFomoLaw:
         *,
         calibration: dict[str, Any] | None = None,
         smoothing_frames: int = 1,
+        headroom: float | None = None,
     ):
         self.nominal, self.q = check_speeds(nominal, q)
         self.key_points = key_points if key_points is not None else KeyPoints.paper()
         self.calibration = dict(calibration) if calibration else {"method": "paper"}
         self.smoothing_frames = check_smoothing_frames(smoothing_frames)
+        self.headroom = check_headroom(headroom)
         self._recent: deque[float] = deque(maxlen=max(1, self.smoothing_frames - 1))
         self._current = self.nominal
         self.last_G: float | None = None
@@ -75,7 +78,8 @@ class OverFomoLaw:
 
     @property
     def bounds(self) -> tuple[float, float]:
-        return self.nominal - self.q, self.nominal + self.q
+        above = self.q if self.headroom is None else min(self.headroom, self.q)
+        return self.nominal - self.q, self.nominal + above
 
     def frame_G(self, cr: float, cl: float) -> float:
         """This frame's own G, before any smoothing."""
@@ -95,7 +99,7 @@ class OverFomoLaw:
         value = (
             raw if self.smoothing_frames == 1 else smoothed_g(tuple(self._recent), raw, self.smoothing_frames)
         )
-        self._current = commanded_speed(self._current, value, self.nominal, self.q)
+        self._current = commanded_speed(self._current, value, self.nominal, self.q, self.headroom)
         if self.smoothing_frames > 1:
             self._recent.append(raw)
         self.last_G = value
@@ -114,6 +118,7 @@ class OverFomoLaw:
             key_points=self.key_points,
             calibration=self.calibration,
             smoothing_frames=self.smoothing_frames,
+            headroom=self.headroom,
         )
 
     def as_dict(self) -> dict[str, Any]:
@@ -139,10 +144,18 @@ class CrConditionedLaw(OverFomoLaw):
         *,
         calibration: dict[str, Any] | None = None,
         smoothing_frames: int = 1,
+        headroom: float | None = None,
     ):
         if not isinstance(cl_expectation, ClExpectation):
             raise LawConfigError("the cr-conditioned law needs a cl expectation (its [cl_expectation] knots)")
-        super().__init__(nominal, q, key_points, calibration=calibration, smoothing_frames=smoothing_frames)
+        super().__init__(
+            nominal,
+            q,
+            key_points,
+            calibration=calibration,
+            smoothing_frames=smoothing_frames,
+            headroom=headroom,
+        )
         self.cl_expectation = cl_expectation
 
     def frame_G(self, cr: float, cl: float) -> float:
@@ -157,6 +170,7 @@ class CrConditionedLaw(OverFomoLaw):
             calibration=self.calibration,
             smoothing_frames=self.smoothing_frames,
             cl_expectation=self.cl_expectation,
+            headroom=self.headroom,
         )
 
     def __repr__(self) -> str:
@@ -213,9 +227,20 @@ class OracleLaw(OverFomoLaw):
 
     kind = "oracle"
 
-    def __init__(self, nominal: float = 3.0, q: float = 1.0, key_points: KeyPoints | None = None):
+    def __init__(
+        self,
+        nominal: float = 3.0,
+        q: float = 1.0,
+        key_points: KeyPoints | None = None,
+        *,
+        headroom: float | None = None,
+    ):
         super().__init__(
-            nominal, q, key_points, calibration={"method": "oracle: ground-truth cr, cl ignored"}
+            nominal,
+            q,
+            key_points,
+            calibration={"method": "oracle: ground-truth cr, cl ignored"},
+            headroom=headroom,
         )
 
     def frame_G(self, cr: float, cl: float) -> float:
@@ -239,6 +264,7 @@ def law_from_config(
             config.cl_expectation,
             calibration=config.calibration,
             smoothing_frames=config.smoothing_frames,
+            headroom=config.headroom,
         )
     if config.kind == "overfomo":
         return OverFomoLaw(
@@ -247,5 +273,6 @@ def law_from_config(
             config.key_points,
             calibration=config.calibration,
             smoothing_frames=config.smoothing_frames,
+            headroom=config.headroom,
         )
     raise LawConfigError(f"a {config.kind} law is not a G-law")

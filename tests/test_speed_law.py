@@ -404,6 +404,9 @@ cl = [0.82, 0.83, 0.84]
         ("[law]\nkind = 'constant'\nnominal_mps = 3.0\nsmoothing_frames = 3\n", "smoothing_frames is for"),
         ("[law]\nnominal_mps = 3.0\nsmoothing_frame = 3\n", "unknown \\[law\\] entries: smoothing_frame"),
         ("cl_expectation = 1\n[law]\nnominal_mps = 3.0\n", "cl_expectation must be a table"),
+        ("[law]\nnominal_mps = 3.0\nheadroom_mps = -0.5\n", "headroom must be a number of m/s >= 0"),
+        ("[law]\nnominal_mps = 3.0\nheadroom_mps = 'none'\n", "headroom must be"),
+        ("[law]\nkind = 'constant'\nnominal_mps = 3.0\nheadroom_mps = 0\n", "headroom_mps is for"),
     ],
 )
 def test_bad_cr_conditioned_law_files_are_user_errors(tmp_path, text, match):
@@ -430,3 +433,31 @@ def test_a_bad_law_file_stops_a_flight_with_one_line_and_exit_2(tmp_path, capsys
     err = capsys.readouterr().err.strip()
     assert match in err and "\n" not in err and "Traceback" not in err
     assert not (tmp_path / "log").exists()
+
+
+def test_headroom_caps_the_speed_above_the_nominal_only():
+    assert commanded_speed(3.0, 1.0, 3.0, 1.0, headroom=0.0) == 3.0
+    assert commanded_speed(3.0, 1.0, 3.0, 1.0, headroom=0.4) == pytest.approx(3.4)
+    assert commanded_speed(3.0, 1.0, 3.0, 1.0, headroom=5.0) == 4.0  # never beyond q
+    assert commanded_speed(3.0, -1.0, 3.0, 1.0, headroom=0.0) == 2.0  # slowing down is untouched
+    law = OverFomoLaw(3.0, 1.0, headroom=0.0)
+    assert law.bounds == (2.0, 3.0)
+    centre = 2.0 / 3.0  # w1 = 1 there: G = g1(cr)
+    speeds = [law.step(cr, centre) for cr in (0.0, 0.0, 0.6, 0.6, 0.0, 0.0, 0.0)]
+    # down over vegetation, back to the nominal, no higher
+    assert speeds == [3.0, 3.0, 2.0, 2.0, 3.0, 3.0, 3.0]
+    paper = OverFomoLaw(3.0, 1.0)
+    assert [paper.step(cr, centre) for cr in (0.0, 0.0)] == [4.0, 4.0]
+
+
+def test_headroom_travels_through_the_law_file(tmp_path):
+    config = LawConfig(headroom=0.0, key_points=KeyPoints(cr_points=(0.0, 0.05, 0.3)))
+    path = save_law_config(tmp_path / "slow.toml", config)
+    text = path.read_text()
+    assert "headroom_mps = 0.0" in text and "only slows down" in text
+    law = load_law(path, nominal=5.0).law
+    assert type(law) is OverFomoLaw and law.headroom == 0.0 and law.bounds == (4.0, 5.0)
+    assert law.as_dict()["law"]["headroom_mps"] == 0.0
+    oracle = load_law(path, kind="oracle", nominal=5.0).law
+    assert oracle.bounds == (4.0, 5.0)
+    assert "headroom_mps" not in OverFomoLaw(3.0, 1.0).as_dict()["law"]  # the paper's law says nothing new
