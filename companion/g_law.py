@@ -29,7 +29,8 @@ The cl key points of this kind are offsets of the band: cl_lo - cl_mid is the me
 blur of nominal + q, cl_hi - cl_mid that at nominal - q.
 
 Headroom (any G-law kind, `headroom_mps = h` in the law file's [law] table; default q, the paper's symmetric
-band): the speed never rises above `nominal + min(h, q)`, while it may still fall to `nominal - q`. With
+band): the speed never rises above `nominal + min(h, q)`, while it may still fall to `nominal - q`. h may be
+scheduled on the nominal speed (`HeadroomSchedule`, piecewise linear through knots). With
 h = 0 the law only ever slows down, over dense vegetation, and comes back to the nominal elsewhere: measured
 on the WeedMap twins, speeding up over sparse frames blurs the weeds they still hold (README, "Results").
 
@@ -161,15 +162,7 @@ class ClExpectation:
         object.__setattr__(self, "cl_knots", cls)
 
     def expected(self, cr: float) -> float:
-        crs, cls = self.cr_knots, self.cl_knots
-        if cr <= crs[0]:
-            return cls[0]
-        if cr >= crs[-1]:
-            return cls[-1]
-        for k in range(1, len(crs)):
-            if cr <= crs[k]:
-                return cls[k - 1] + (cls[k] - cls[k - 1]) * (cr - crs[k - 1]) / (crs[k] - crs[k - 1])
-        raise AssertionError("unreachable: cr lies within the knots")
+        return _piecewise_linear(cr, self.cr_knots, self.cl_knots)
 
     def as_dict(self) -> dict[str, Any]:
         return {"cr": list(self.cr_knots), "cl": list(self.cl_knots)}
@@ -184,7 +177,70 @@ class ClExpectation:
         return cls(cr_knots=data["cr"], cl_knots=data["cl"])
 
 
+@dataclass(frozen=True, kw_only=True)
+class HeadroomSchedule:
+    """The headroom scheduled on the nominal speed (gain scheduling): piecewise linear through the knots
+    (nominal_knots[k], headroom_knots[k]), constant outside them; nominal knots strictly increasing, every
+    headroom >= 0. A law file writes it as `headroom_mps = {nominal_mps = [...], headroom_mps = [...]}`."""
+
+    nominal_knots: tuple[float, ...]
+    headroom_knots: tuple[float, ...]
+
+    def __post_init__(self) -> None:
+        try:
+            nominals = tuple(float(v) for v in self.nominal_knots)
+            headrooms = tuple(float(v) for v in self.headroom_knots)
+        except (TypeError, ValueError):
+            raise LawConfigError(
+                f"a headroom schedule's knots must be lists of numbers, got {self.nominal_knots!r}, "
+                f"{self.headroom_knots!r}"
+            ) from None
+        if len(nominals) < 2 or len(nominals) != len(headrooms):
+            raise LawConfigError(
+                "a headroom schedule needs as many nominal_mps as headroom_mps knots, at least two, "
+                f"got {len(nominals)} and {len(headrooms)}"
+            )
+        if not all(math.isfinite(v) for v in nominals + headrooms) or min(headrooms) < 0:
+            raise LawConfigError(
+                f"a headroom schedule's knots must be finite, headrooms >= 0, got {headrooms}"
+            )
+        if not all(a < b for a, b in zip(nominals, nominals[1:], strict=False)):
+            raise LawConfigError(
+                f"a headroom schedule's nominal_mps must be strictly increasing, got {nominals}"
+            )
+        object.__setattr__(self, "nominal_knots", nominals)
+        object.__setattr__(self, "headroom_knots", headrooms)
+
+    def at(self, nominal: float) -> float:
+        return _piecewise_linear(nominal, self.nominal_knots, self.headroom_knots)
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"nominal_mps": list(self.nominal_knots), "headroom_mps": list(self.headroom_knots)}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> HeadroomSchedule:
+        unknown = set(data) - {"nominal_mps", "headroom_mps"}
+        if unknown or "nominal_mps" not in data or "headroom_mps" not in data:
+            raise LawConfigError(
+                "a headroom schedule is {nominal_mps = [...], headroom_mps = [...]}, "
+                f"got entries {', '.join(sorted(data)) or 'none'}"
+            )
+        return cls(nominal_knots=data["nominal_mps"], headroom_knots=data["headroom_mps"])
+
+
 # --- the pure pieces ------------------------------------------------------------------------------------
+
+
+def _piecewise_linear(x: float, xs: tuple[float, ...], ys: tuple[float, ...]) -> float:
+    """Through the knots (xs[k], ys[k]), xs strictly increasing; constant outside them."""
+    if x <= xs[0]:
+        return ys[0]
+    if x >= xs[-1]:
+        return ys[-1]
+    for k in range(1, len(xs)):
+        if x <= xs[k]:
+            return ys[k - 1] + (ys[k] - ys[k - 1]) * (x - xs[k - 1]) / (xs[k] - xs[k - 1])
+    raise AssertionError("unreachable: x lies within the knots")
 
 
 def _three_point_ramp(x: float, points: tuple[float, float, float], start: float, end: float) -> float:
@@ -276,13 +332,23 @@ def check_speeds(nominal: float, q: float) -> tuple[float, float]:
     return float(nominal), float(q)
 
 
-def check_headroom(headroom: Any) -> float | None:
-    """How far above the nominal the law may command (None: q, the paper's band); a number >= 0."""
-    if headroom is None:
-        return None
+def check_headroom(headroom: Any) -> float | HeadroomSchedule | None:
+    """How far above the nominal the law may command (None: q, the paper's band): a number >= 0, or a
+    HeadroomSchedule (a law file's table becomes one)."""
+    if headroom is None or isinstance(headroom, HeadroomSchedule):
+        return headroom
+    if isinstance(headroom, dict):
+        return HeadroomSchedule.from_dict(headroom)
     if not (_is_number(headroom) and math.isfinite(headroom) and headroom >= 0):
-        raise LawConfigError(f"headroom must be a number of m/s >= 0, got {headroom!r}")
+        raise LawConfigError(
+            f"headroom must be a number of m/s >= 0 or a schedule on the nominal, got {headroom!r}"
+        )
     return float(headroom)
+
+
+def headroom_at(headroom: float | HeadroomSchedule | None, nominal: float) -> float | None:
+    """The headroom a law flown at `nominal` gets."""
+    return headroom.at(nominal) if isinstance(headroom, HeadroomSchedule) else headroom
 
 
 def commanded_speed(prev: float, G: float, nominal: float, q: float, headroom: float | None = None) -> float:

@@ -12,6 +12,7 @@ from typing import Any
 
 from companion.g_law import (
     ClExpectation,
+    HeadroomSchedule,
     KeyPoints,
     LawConfigError,
     check_headroom,
@@ -30,7 +31,8 @@ class LawConfig:
     """What a law file holds. `calibration` records how the key points were obtained (method, model, fields,
     speeds, blur lengths, measured cl) and is kept verbatim. `cl_expectation` belongs to the cr-conditioned
     kind only (and it needs one); `smoothing_frames` to the G-law kinds (1 = off); `headroom` (headroom_mps)
-    caps the speed at nominal + min(headroom, q), None: q, the paper's symmetric band (companion.g_law)."""
+    caps the speed at nominal + min(headroom, q), None: q, the paper's symmetric band; a HeadroomSchedule
+    schedules it on the nominal the law flies at (companion.g_law)."""
 
     kind: str = "overfomo"
     nominal: float = 3.0
@@ -39,7 +41,7 @@ class LawConfig:
     calibration: dict[str, Any] = field(default_factory=lambda: {"method": "paper"})
     smoothing_frames: int = 1
     cl_expectation: ClExpectation | None = None
-    headroom: float | None = None
+    headroom: float | HeadroomSchedule | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in LAW_KINDS:
@@ -66,7 +68,9 @@ class LawConfig:
         law: dict[str, Any] = {"kind": self.kind, "nominal_mps": self.nominal, "q_mps": self.q}
         if self.smoothing_frames != 1:
             law["smoothing_frames"] = self.smoothing_frames
-        if self.headroom is not None:
+        if isinstance(self.headroom, HeadroomSchedule):
+            law["headroom_mps"] = self.headroom.as_dict()
+        elif self.headroom is not None:
             law["headroom_mps"] = self.headroom
         data: dict[str, Any] = {"format_version": LAW_FORMAT_VERSION, "law": law}
         if self.key_points is not None:

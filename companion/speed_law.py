@@ -12,6 +12,7 @@ from typing import Any, Protocol
 
 from companion.g_law import (
     ClExpectation,
+    HeadroomSchedule,
     KeyPoints,
     LawConfigError,
     check_headroom,
@@ -22,6 +23,7 @@ from companion.g_law import (
     g1,
     g_value,
     g_value_cr_conditioned,
+    headroom_at,
     smoothed_g,
 )
 from companion.law_config import CR_CONDITIONED_KIND, LawConfig
@@ -61,13 +63,13 @@ class OverFomoLaw:
         *,
         calibration: dict[str, Any] | None = None,
         smoothing_frames: int = 1,
-        headroom: float | None = None,
+        headroom: float | HeadroomSchedule | None = None,
     ):
         self.nominal, self.q = check_speeds(nominal, q)
         self.key_points = key_points if key_points is not None else KeyPoints.paper()
         self.calibration = dict(calibration) if calibration else {"method": "paper"}
         self.smoothing_frames = check_smoothing_frames(smoothing_frames)
-        self.headroom = check_headroom(headroom)
+        self.headroom = headroom_at(check_headroom(headroom), self.nominal)  # a schedule: at this nominal
         self._recent: deque[float] = deque(maxlen=max(1, self.smoothing_frames - 1))
         self._current = self.nominal
         self.last_G: float | None = None
@@ -144,7 +146,7 @@ class CrConditionedLaw(OverFomoLaw):
         *,
         calibration: dict[str, Any] | None = None,
         smoothing_frames: int = 1,
-        headroom: float | None = None,
+        headroom: float | HeadroomSchedule | None = None,
     ):
         if not isinstance(cl_expectation, ClExpectation):
             raise LawConfigError("the cr-conditioned law needs a cl expectation (its [cl_expectation] knots)")
@@ -233,7 +235,7 @@ class OracleLaw(OverFomoLaw):
         q: float = 1.0,
         key_points: KeyPoints | None = None,
         *,
-        headroom: float | None = None,
+        headroom: float | HeadroomSchedule | None = None,
     ):
         super().__init__(
             nominal,

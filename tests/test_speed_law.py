@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 
 from companion.g_law import (
     ClExpectation,
+    HeadroomSchedule,
     KeyPoints,
     LawConfigError,
     commanded_speed,
@@ -407,6 +408,19 @@ cl = [0.82, 0.83, 0.84]
         ("[law]\nnominal_mps = 3.0\nheadroom_mps = -0.5\n", "headroom must be a number of m/s >= 0"),
         ("[law]\nnominal_mps = 3.0\nheadroom_mps = 'none'\n", "headroom must be"),
         ("[law]\nkind = 'constant'\nnominal_mps = 3.0\nheadroom_mps = 0\n", "headroom_mps is for"),
+        (
+            "[law]\nnominal_mps = 3.0\nheadroom_mps = {nominal_mps = [5.0, 4.0], headroom_mps = [0, 1]}\n",
+            "strictly increasing",
+        ),
+        (
+            "[law]\nnominal_mps = 3.0\nheadroom_mps = {nominal_mps = [4.0, 6.0], headroom_mps = [0, -1]}\n",
+            "headrooms >= 0",
+        ),
+        ("[law]\nnominal_mps = 3.0\nheadroom_mps = {nominal = [4.0, 6.0]}\n", "a headroom schedule is"),
+        (
+            "[law]\nnominal_mps = 3.0\nheadroom_mps = {nominal_mps = [4.0], headroom_mps = [0]}\n",
+            "at least two",
+        ),
     ],
 )
 def test_bad_cr_conditioned_law_files_are_user_errors(tmp_path, text, match):
@@ -461,3 +475,14 @@ def test_headroom_travels_through_the_law_file(tmp_path):
     oracle = load_law(path, kind="oracle", nominal=5.0).law
     assert oracle.bounds == (4.0, 5.0)
     assert "headroom_mps" not in OverFomoLaw(3.0, 1.0).as_dict()["law"]  # the paper's law says nothing new
+
+
+def test_a_headroom_schedule_gives_each_nominal_its_own_band(tmp_path):
+    schedule = HeadroomSchedule(nominal_knots=(5.0, 6.0), headroom_knots=(0.0, 1.0))
+    assert [schedule.at(v) for v in (3.0, 5.0, 5.5, 6.0, 8.0)] == [0.0, 0.0, 0.5, 1.0, 1.0]
+    path = save_law_config(tmp_path / "scheduled.toml", LawConfig(headroom=schedule))
+    assert load_law_config(path).headroom == schedule
+    bounds = {v: load_law(path, nominal=v).law.bounds for v in (3.0, 5.5, 6.0)}
+    assert bounds == {3.0: (2.0, 3.0), 5.5: (4.5, 6.0), 6.0: (5.0, 7.0)}
+    flown = load_law(path, nominal=5.5).law.as_dict()["law"]
+    assert flown["headroom_mps"] == 0.5  # the flight log records the headroom flown, not the schedule
