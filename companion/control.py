@@ -3,7 +3,8 @@
 Three small parts, each fed by the app with plain values (times are seconds of vehicle time):
 
 - `SpeedPlanner` turns each frame's (cr, cl) into a target speed through the law, and owns the safety
-  rules: targets stay within [nominal - q, nominal + q] and the vehicle's limits; a failed or overrun
+  rules: targets stay within the law's band ([nominal - q, nominal + q], or up to nominal + headroom) and
+  the vehicle's limits; a failed or overrun
   inference, or frames that stop for `stale_after_s`, bring the target back to the nominal speed; a
   flight-time budget can raise the speed floor.
 - `SpeedCommander` decides when a DO_CHANGE_SPEED goes out: only while the vehicle flies AUTO.MISSION,
@@ -31,6 +32,7 @@ class SafetyLimits:
 
     nominal: float
     q: float
+    headroom: float | None = None  # the law's reach above the nominal (None: q; companion.g_law)
     vehicle_min_mps: float = 0.5  # an autopilot treats a tiny or zero cruise speed as "hover" or "default"
     vehicle_max_mps: float | None = None
     stale_after_s: float = 1.3  # frames (1 Hz) missing this long -> nominal (the promise: within 2 s)
@@ -44,6 +46,8 @@ class SafetyLimits:
             raise UserError(f"nominal speed must be positive, got {self.nominal} m/s")
         if not (math.isfinite(self.q) and 0 <= self.q < self.nominal):
             raise UserError(f"q must be in [0, nominal speed {self.nominal}) m/s, got {self.q}")
+        if self.headroom is not None and not (math.isfinite(self.headroom) and self.headroom >= 0):
+            raise UserError(f"headroom must be >= 0 m/s, got {self.headroom}")
         if self.vehicle_max_mps is not None and self.vehicle_max_mps < self.nominal:
             raise UserError(
                 f"the vehicle's top speed {self.vehicle_max_mps} m/s is below the nominal speed {self.nominal} m/s"
@@ -57,7 +61,7 @@ class SafetyLimits:
 
     @property
     def high(self) -> float:
-        top = self.nominal + self.q
+        top = self.nominal + (self.q if self.headroom is None else self.headroom)
         return top if self.vehicle_max_mps is None else min(top, self.vehicle_max_mps)
 
 

@@ -29,7 +29,8 @@ The cl key points of this kind are offsets of the band: cl_lo - cl_mid is the me
 blur of nominal + q, cl_hi - cl_mid that at nominal - q.
 
 Headroom (any G-law kind, `headroom_mps = h` in the law file's [law] table; default q, the paper's symmetric
-band): the speed never rises above `nominal + min(h, q)`, while it may still fall to `nominal - q`. h may be
+band): the speed never rises above `nominal + h`, while it may still fall to `nominal - q`; the step per frame
+stays `G q`. h may be
 scheduled on the nominal speed (`HeadroomSchedule`, piecewise linear through knots). With
 h = 0 the law only ever slows down, over dense vegetation, and comes back to the nominal elsewhere: measured
 on the WeedMap twins, speeding up over sparse frames blurs the weeds they still hold (README, "Results").
@@ -353,10 +354,10 @@ def headroom_at(headroom: float | HeadroomSchedule | None, nominal: float) -> fl
 
 def commanded_speed(prev: float, G: float, nominal: float, q: float, headroom: float | None = None) -> float:
     """Paper eq. 10: s_i = clip(s_{i-1} + G q, nominal - q, nominal + q); with a headroom h the top is
-    nominal + min(h, q)."""
+    nominal + h."""
     prev = check_metric("previous speed", prev)
     G = check_metric("G", G)
-    top = nominal + (q if headroom is None else min(headroom, q))
+    top = nominal + (q if headroom is None else headroom)
     return min(top, max(nominal - q, prev + G * q))
 
 

@@ -31,7 +31,7 @@ class LawConfig:
     """What a law file holds. `calibration` records how the key points were obtained (method, model, fields,
     speeds, blur lengths, measured cl) and is kept verbatim. `cl_expectation` belongs to the cr-conditioned
     kind only (and it needs one); `smoothing_frames` to the G-law kinds (1 = off); `headroom` (headroom_mps)
-    caps the speed at nominal + min(headroom, q), None: q, the paper's symmetric band; a HeadroomSchedule
+    caps the speed at nominal + headroom, None: q, the paper's symmetric band; a HeadroomSchedule
     schedules it on the nominal the law flies at (companion.g_law)."""
 
     kind: str = "overfomo"

@@ -52,7 +52,7 @@ _CR_CONDITIONED_HEADER = (
 )
 _SMOOTHING_HEADER = "# smoothing_frames = k: the speed moves by q times the mean G of the last k frames.\n"
 _HEADROOM_HEADER = (
-    "# headroom_mps = h: the speed stays at or below nominal + min(h, q) (0: the law only slows down);\n"
+    "# headroom_mps = h: the speed stays at or below nominal + h (0: the law only slows down);\n"
     "# as {nominal_mps = [...], headroom_mps = [...]}, h is piecewise linear in the nominal speed flown.\n"
 )
 

@@ -193,6 +193,7 @@ def check_inputs(
     limits = SafetyLimits(
         nominal=loaded.law.nominal,
         q=loaded.law.q,
+        headroom=loaded.law.headroom,
         vehicle_max_mps=max_speed_mps,
         max_flight_time_s=max_flight_time_s,
         inference_budget_s=0.9 / frame_rate_hz,

@@ -36,6 +36,7 @@ class SpeedLaw(Protocol):
     kind: str
     nominal: float
     q: float
+    headroom: float | None  # the most above the nominal (None: q)
 
     @property
     def current(self) -> float: ...
@@ -80,8 +81,7 @@ class OverFomoLaw:
 
     @property
     def bounds(self) -> tuple[float, float]:
-        above = self.q if self.headroom is None else min(self.headroom, self.q)
-        return self.nominal - self.q, self.nominal + above
+        return self.nominal - self.q, self.nominal + (self.q if self.headroom is None else self.headroom)
 
     def frame_G(self, cr: float, cl: float) -> float:
         """This frame's own G, before any smoothing."""
@@ -186,6 +186,7 @@ class ConstantLaw:
     """STC-PA: the same interface, always the nominal speed (G = 0)."""
 
     kind = "constant"
+    headroom = None
 
     def __init__(self, nominal: float = 3.0, q: float = 0.0):
         self.nominal, self.q = check_speeds(nominal, q)

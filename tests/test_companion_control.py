@@ -38,6 +38,18 @@ def test_vehicle_limits_narrow_the_envelope():
         SafetyLimits(nominal=3.0, q=1.0, vehicle_max_mps=2.5)
 
 
+def test_a_law_with_headroom_reaches_it_and_the_vehicle_limit_still_wins():
+    law = OverFomoLaw(3.0, 1.0, headroom=2.0)
+    p = SpeedPlanner(law, SafetyLimits(nominal=3.0, q=1.0, headroom=law.headroom))
+    p.start(0.0)
+    assert max(p.on_frame(float(i), *BARE).target for i in range(1, 6)) == 5.0
+    capped = SpeedPlanner(law, SafetyLimits(nominal=3.0, q=1.0, headroom=2.0, vehicle_max_mps=4.5))
+    capped.start(0.0)
+    assert max(capped.on_frame(float(i), *BARE).target for i in range(1, 6)) == 4.5
+    with pytest.raises(UserError, match="headroom must be"):
+        SafetyLimits(nominal=3.0, q=1.0, headroom=-1.0)
+
+
 def test_failure_and_overrun_fall_back_to_nominal_and_restart_the_law():
     p = planner()
     p.start(0.0)

@@ -452,7 +452,8 @@ def test_a_bad_law_file_stops_a_flight_with_one_line_and_exit_2(tmp_path, capsys
 def test_headroom_caps_the_speed_above_the_nominal_only():
     assert commanded_speed(3.0, 1.0, 3.0, 1.0, headroom=0.0) == 3.0
     assert commanded_speed(3.0, 1.0, 3.0, 1.0, headroom=0.4) == pytest.approx(3.4)
-    assert commanded_speed(3.0, 1.0, 3.0, 1.0, headroom=5.0) == 4.0  # never beyond q
+    assert commanded_speed(3.0, 1.0, 3.0, 1.0, headroom=2.0) == 4.0  # one step of q a frame
+    assert commanded_speed(4.0, 1.0, 3.0, 1.0, headroom=2.0) == 5.0  # up to nominal + headroom
     assert commanded_speed(3.0, -1.0, 3.0, 1.0, headroom=0.0) == 2.0  # slowing down is untouched
     law = OverFomoLaw(3.0, 1.0, headroom=0.0)
     assert law.bounds == (2.0, 3.0)
