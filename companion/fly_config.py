@@ -16,8 +16,9 @@ from companion.model_info import DEFAULT_MODEL
 
 
 def law_file_for_model(model: Path | None) -> Path:
-    """Where the law calibrated to a model lives: NAME-law.toml beside NAME.onnx (the shipped model has
-    none, so the paper's key points fly with it: see README, "What falls short")."""
+    """Where a model's own law lives: NAME-law.toml beside NAME.onnx. The shipped model's
+    (companion/models/default-law.toml) was chosen by flights on the WeedMap twins (README, "The paper's
+    evaluation"); a model without one flies the paper's key points."""
     model = Path(model) if model is not None else DEFAULT_MODEL
     return model.with_name(f"{model.stem}-law.toml")
 

@@ -23,10 +23,21 @@ log = logging.getLogger(__name__)
 
 DEFAULT_NOMINAL_MPS = 3.0
 DEFAULT_Q_MPS = 1.0
+# Law files shipped with the companion, by name: `--law-config paper` flies the paper's key points whatever
+# law the model ships with.
+LAW_PRESETS = {"paper": Path(__file__).resolve().parent / "laws" / "paper.toml"}
+
+
+def law_path(path: str | Path) -> Path:
+    """A law file's path, or a preset's name (LAW_PRESETS) where no file of that name exists."""
+    path = Path(path)
+    if not path.exists() and str(path) in LAW_PRESETS:
+        return LAW_PRESETS[str(path)]
+    return path
 
 
 def load_law_config(path: str | Path) -> LawConfig:
-    path = Path(path)
+    path = law_path(path)
     try:
         with open(path, "rb") as fh:
             data = tomllib.load(fh)
@@ -117,7 +128,7 @@ def load_law(
     flies the file's kind."""
     if kind not in (None, "overfomo", "constant", "oracle"):
         raise ValueError(f"unknown law kind {kind!r}; choose overfomo, constant or oracle")
-    law_file = Path(path) if path is not None else None
+    law_file = law_path(path) if path is not None else None
     source = str(law_file) if law_file is not None else None
     if (
         law_file is None
@@ -125,7 +136,7 @@ def load_law(
         and calibrated is not None
         and Path(calibrated).is_file()
     ):
-        law_file, source = Path(calibrated), f"key points calibrated to the model ({calibrated})"
+        law_file, source = Path(calibrated), f"the model's law ({calibrated})"
     config = load_law_config(law_file) if law_file is not None else None
     kind = kind or (config.kind if config is not None else "overfomo")
     nominal = nominal if nominal is not None else (config.nominal if config else DEFAULT_NOMINAL_MPS)

@@ -128,6 +128,6 @@ def test_a_flight_warns_when_its_law_was_calibrated_for_another_speed(tmp_path, 
         max_flight_time_s=None,
         frame_rate_hz=1.0,
     )
-    assert inputs.law.law.nominal == 3.0 and "calibrated to the model" in inputs.law.source
+    assert inputs.law.law.nominal == 3.0 and "the model's law" in inputs.law.source
     assert "calibrated for 4 +/- 1 m/s, flown at 3 +/- 1 m/s" in caplog.text
     assert inputs.limits.nominal == 3.0 and len(inputs.mission.items) > 3

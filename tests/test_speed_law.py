@@ -487,3 +487,18 @@ def test_a_headroom_schedule_gives_each_nominal_its_own_band(tmp_path):
     assert bounds == {3.0: (2.0, 3.0), 5.5: (4.5, 6.0), 6.0: (5.0, 7.0)}
     flown = load_law(path, nominal=5.5).law.as_dict()["law"]
     assert flown["headroom_mps"] == 0.5  # the flight log records the headroom flown, not the schedule
+
+
+def test_the_shipped_models_law_only_slows_down_below_6_mps_and_reads_cr_alone():
+    """companion/models/default-law.toml, what `overfomo fly` flies with the shipped model (README)."""
+    from companion.fly_config import law_file_for_model
+
+    shipped = law_file_for_model(None)
+    assert shipped == REPO / "companion" / "models" / "default-law.toml"
+    bounds = {v: load_law(None, nominal=v, calibrated=shipped).law.bounds for v in (3.0, 4.0, 5.0, 6.0)}
+    assert bounds == {3.0: (2.0, 3.0), 4.0: (3.0, 4.0), 5.0: (4.0, 5.0), 6.0: (5.0, 8.0)}
+    law = load_law(None, nominal=3.0, calibrated=shipped).law
+    assert law.G(0.5, 0.4) == pytest.approx(law.G(0.5, 0.99)) == pytest.approx(-1.0)  # cl does not move it
+    assert law.G(0.0, 0.6) == pytest.approx(1.0)
+    paper = load_law("paper", nominal=3.0, calibrated=shipped).law  # --law-config paper, by name
+    assert paper.key_points == KeyPoints.paper() and paper.bounds == (2.0, 4.0)

@@ -84,8 +84,9 @@ def register(subparsers) -> None:
         "--law-config",
         type=Path,
         metavar="TOML",
-        help="key points and speeds (overfomo calibrate-law writes one); default: the calibrated "
-        "law shipped with the default model if there is one, else the paper's key points",
+        help="the law file: kind, key points, speeds (overfomo calibrate-law writes one), or `paper` "
+        "for the paper's key points; default: the model's NAME-law.toml (the shipped model has "
+        "one), else the paper's",
     )
     p.add_argument(
         "--nominal", type=float, metavar="M/S", help="nominal speed (default 3, or the law file's)"

@@ -8,13 +8,13 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import companion
+from companion.law_file import LAW_PRESETS
 from mission.errors import UserError
 from mission.fields import WEEDMAP_FIELDS
 
 log = logging.getLogger(__name__)
 
-PAPER_LAW = Path(companion.__file__).resolve().parent / "laws" / "paper.toml"
+PAPER_LAW = LAW_PRESETS["paper"]
 # Bridge parameters for evaluation flights: return at the survey altitude, climb and descend briskly.
 FAST_RETURN_PARAMS = (
     "RTL_RETURN_ALT=10",
