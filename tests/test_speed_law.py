@@ -150,21 +150,25 @@ metric = st.one_of(st.floats(allow_nan=False, allow_infinity=False, width=32), s
     cr_points=increasing_triple,
     cl_points=increasing_triple,
     half_width=st.one_of(st.none(), st.floats(1e-3, 2.0)),
+    headroom=st.one_of(st.none(), st.floats(0.0, 3.0)),
     frames=st.lists(st.tuples(metric, metric), min_size=1, max_size=30),
 )
-def test_commanded_speed_never_leaves_its_band(nominal, q_fraction, cr_points, cl_points, half_width, frames):
+def test_commanded_speed_never_leaves_its_band(
+    nominal, q_fraction, cr_points, cl_points, half_width, headroom, frames
+):
     if cr_points[1] - cr_points[0] < 1e-9 or cr_points[2] - cr_points[1] < 1e-9:
         return
     if cl_points[1] - cl_points[0] < 1e-9 or cl_points[2] - cl_points[1] < 1e-9:
         return
     q = nominal * q_fraction
     kp = KeyPoints(cr_points=tuple(cr_points), cl_points=tuple(cl_points), w1_half_width=half_width)
-    law = OverFomoLaw(nominal=nominal, q=q, key_points=kp)
+    law = OverFomoLaw(nominal=nominal, q=q, key_points=kp, headroom=headroom)
+    top = nominal + (q if headroom is None else headroom)
     for cr, cl in frames:
         g = law.G(cr, cl)
         assert -1.0 <= g <= 1.0
         speed = law.step(cr, cl)
-        assert nominal - q <= speed <= nominal + q
+        assert nominal - q <= speed <= top + 1e-12
 
 
 def test_flying_measured_points_at_another_speed_warns(tmp_path, caplog):
