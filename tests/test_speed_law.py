@@ -500,7 +500,7 @@ def test_the_shipped_models_law_only_slows_down_below_6_mps_and_reads_cr_alone()
     shipped = law_file_for_model(None)
     assert shipped == REPO / "companion" / "models" / "default-law.toml"
     bounds = {v: load_law(None, nominal=v, calibrated=shipped).law.bounds for v in (3.0, 4.0, 5.0, 6.0)}
-    assert bounds == {3.0: (2.0, 3.0), 4.0: (3.0, 4.0), 5.0: (4.0, 5.0), 6.0: (5.0, 8.0)}
+    assert bounds == {3.0: (2.0, 3.0), 4.0: (3.0, 4.0), 5.0: (4.0, 5.0), 6.0: (5.0, 9.0)}
     law = load_law(None, nominal=3.0, calibrated=shipped).law
     assert law.G(0.5, 0.4) == pytest.approx(law.G(0.5, 0.99)) == pytest.approx(-1.0)  # cl does not move it
     assert law.G(0.0, 0.6) == pytest.approx(1.0)
