@@ -147,6 +147,10 @@ class Commander:
             return mavlink.MAV_RESULT_DENIED
         if mode == FlightMode.TAKEOFF:
             return self.takeoff(state)
+        if mode == self.navigator.mode:
+            # PX4 re-enters nothing for the mode it is in (navigator_main.cpp resets only on a new mode), so a
+            # DO_SET_MODE resent after a lost ack keeps the commanded speed and the hold point.
+            return mavlink.MAV_RESULT_ACCEPTED
         self.navigator.activate(mode, state)
         return mavlink.MAV_RESULT_ACCEPTED
 

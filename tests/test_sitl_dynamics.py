@@ -217,6 +217,9 @@ def test_speed_resets_on_mode_change_and_mission_items_replay_on_resume():
     assert navigator.cruise_speed == 3.5  # the mission's DO_CHANGE_SPEED
     navigator.change_speed(GROUND, 6.0)
     assert navigator.cruise_speed == 6.0
+    # The mode it is already in (a DO_SET_MODE resent after a lost ack): nothing is re-entered.
+    assert commander.set_mode(FlightMode.MISSION, vehicle.state) == ACCEPTED
+    assert navigator.cruise_speed == 6.0 and navigator.mode == FlightMode.MISSION
     commander.set_mode(FlightMode.LOITER, vehicle.state)
     assert navigator.cruise_speed == vehicle.params["MPC_XY_CRUISE"]  # reset, as PX4 does
     commander.set_mode(FlightMode.MISSION, vehicle.state)
