@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from companion.g_law import band_top
 from companion.speed_law import SpeedLaw
 from mission.errors import UserError
 
@@ -61,7 +62,7 @@ class SafetyLimits:
 
     @property
     def high(self) -> float:
-        top = self.nominal + (self.q if self.headroom is None else self.headroom)
+        top = band_top(self.nominal, self.q, self.headroom)
         return top if self.vehicle_max_mps is None else min(top, self.vehicle_max_mps)
 
 

@@ -30,9 +30,8 @@ blur of nominal + q, cl_hi - cl_mid that at nominal - q.
 
 Headroom (any G-law kind, `headroom_mps = h` in the law file's [law] table; default q, the paper's symmetric
 band): the speed never rises above `nominal + h`, while it may still fall to `nominal - q`; the step per frame
-stays `G q`. h may be
-scheduled on the nominal speed (`HeadroomSchedule`, piecewise linear through knots). With
-h = 0 the law only ever slows down, over dense vegetation, and comes back to the nominal elsewhere: measured
+stays `G q`. h may be scheduled on the nominal speed (`HeadroomSchedule`, piecewise linear through knots).
+With h = 0 the law only ever slows down, over dense vegetation, and comes back to the nominal elsewhere: measured
 on the WeedMap twins, speeding up over sparse frames blurs the weeds they still hold (README, "Results").
 
 Smoothing (either G-law kind, `smoothing_frames = k` in the law file, 1 = off, the default): the G that
@@ -139,21 +138,7 @@ class ClExpectation:
     cl_knots: tuple[float, ...]
 
     def __post_init__(self) -> None:
-        try:
-            crs = tuple(float(v) for v in self.cr_knots)
-            cls = tuple(float(v) for v in self.cl_knots)
-        except (TypeError, ValueError):
-            raise LawConfigError(
-                f"cl expectation knots must be lists of numbers, got {self.cr_knots!r}, {self.cl_knots!r}"
-            ) from None
-        if len(crs) < 2 or len(crs) != len(cls):
-            raise LawConfigError(
-                f"cl expectation needs as many cr as cl knots, at least two, got {len(crs)} and {len(cls)}"
-            )
-        if not all(math.isfinite(v) for v in crs + cls):
-            raise LawConfigError(f"cl expectation knots must be finite, got cr {crs}, cl {cls}")
-        if not all(a < b for a, b in zip(crs, crs[1:], strict=False)):
-            raise LawConfigError(f"cl expectation cr knots must be strictly increasing, got {crs}")
+        crs, cls = _checked_knots("cl expectation", ("cr", self.cr_knots), ("cl", self.cl_knots))
         steps = [b - a for a, b in zip(cls, cls[1:], strict=False)]
         if not (all(d >= 0 for d in steps) or all(d <= 0 for d in steps)):
             raise LawConfigError(
@@ -188,27 +173,11 @@ class HeadroomSchedule:
     headroom_knots: tuple[float, ...]
 
     def __post_init__(self) -> None:
-        try:
-            nominals = tuple(float(v) for v in self.nominal_knots)
-            headrooms = tuple(float(v) for v in self.headroom_knots)
-        except (TypeError, ValueError):
-            raise LawConfigError(
-                f"a headroom schedule's knots must be lists of numbers, got {self.nominal_knots!r}, "
-                f"{self.headroom_knots!r}"
-            ) from None
-        if len(nominals) < 2 or len(nominals) != len(headrooms):
-            raise LawConfigError(
-                "a headroom schedule needs as many nominal_mps as headroom_mps knots, at least two, "
-                f"got {len(nominals)} and {len(headrooms)}"
-            )
-        if not all(math.isfinite(v) for v in nominals + headrooms) or min(headrooms) < 0:
-            raise LawConfigError(
-                f"a headroom schedule's knots must be finite, headrooms >= 0, got {headrooms}"
-            )
-        if not all(a < b for a, b in zip(nominals, nominals[1:], strict=False)):
-            raise LawConfigError(
-                f"a headroom schedule's nominal_mps must be strictly increasing, got {nominals}"
-            )
+        nominals, headrooms = _checked_knots(
+            "headroom schedule", ("nominal_mps", self.nominal_knots), ("headroom_mps", self.headroom_knots)
+        )
+        if min(headrooms) < 0:
+            raise LawConfigError(f"a headroom schedule needs headrooms >= 0, got {headrooms}")
         object.__setattr__(self, "nominal_knots", nominals)
         object.__setattr__(self, "headroom_knots", headrooms)
 
@@ -229,7 +198,36 @@ class HeadroomSchedule:
         return cls(nominal_knots=data["nominal_mps"], headroom_knots=data["headroom_mps"])
 
 
+def _checked_knots(
+    what: str, xs: tuple[str, Any], ys: tuple[str, Any]
+) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """The knots of a piecewise-linear table as floats: as many of each, at least two, finite, the first
+    strictly increasing. `xs` and `ys` are (name, values); a LawConfigError names `what` and the table."""
+    (x_name, x_values), (y_name, y_values) = xs, ys
+    try:
+        x_knots = tuple(float(v) for v in x_values)
+        y_knots = tuple(float(v) for v in y_values)
+    except (TypeError, ValueError):
+        raise LawConfigError(
+            f"{what} knots must be lists of numbers, got {x_values!r}, {y_values!r}"
+        ) from None
+    if len(x_knots) < 2 or len(x_knots) != len(y_knots):
+        raise LawConfigError(
+            f"{what} needs as many {x_name} as {y_name} knots, at least two, got {len(x_knots)} and {len(y_knots)}"
+        )
+    if not all(math.isfinite(v) for v in x_knots + y_knots):
+        raise LawConfigError(f"{what} knots must be finite, got {x_name} {x_knots}, {y_name} {y_knots}")
+    if not all(a < b for a, b in zip(x_knots, x_knots[1:], strict=False)):
+        raise LawConfigError(f"{what} {x_name} knots must be strictly increasing, got {x_knots}")
+    return x_knots, y_knots
+
+
 # --- the pure pieces ------------------------------------------------------------------------------------
+
+
+def band_top(nominal: float, q: float, headroom: float | None) -> float:
+    """The highest speed a law may command: nominal + q, or nominal + headroom when it has one."""
+    return nominal + (q if headroom is None else headroom)
 
 
 def _piecewise_linear(x: float, xs: tuple[float, ...], ys: tuple[float, ...]) -> float:
@@ -357,8 +355,7 @@ def commanded_speed(prev: float, G: float, nominal: float, q: float, headroom: f
     nominal + h."""
     prev = check_metric("previous speed", prev)
     G = check_metric("G", G)
-    top = nominal + (q if headroom is None else headroom)
-    return min(top, max(nominal - q, prev + G * q))
+    return min(band_top(nominal, q, headroom), max(nominal - q, prev + G * q))
 
 
 _PAPER = KeyPoints.paper()

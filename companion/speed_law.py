@@ -15,6 +15,7 @@ from companion.g_law import (
     HeadroomSchedule,
     KeyPoints,
     LawConfigError,
+    band_top,
     check_headroom,
     check_metric,
     check_smoothing_frames,
@@ -81,7 +82,7 @@ class OverFomoLaw:
 
     @property
     def bounds(self) -> tuple[float, float]:
-        return self.nominal - self.q, self.nominal + (self.q if self.headroom is None else self.headroom)
+        return self.nominal - self.q, band_top(self.nominal, self.q, self.headroom)
 
     def frame_G(self, cr: float, cl: float) -> float:
         """This frame's own G, before any smoothing."""
