@@ -1,8 +1,8 @@
 """The law file's I/O, and the one place that decides which law flies.
 
 A law file is TOML (companion/laws/paper.toml is one): `[law]` kind, nominal_mps, q_mps and optionally
-smoothing_frames and headroom_mps; `[key_points]`; for kind "overfomo-cr-conditioned" also `[cl_expectation]` (cr and cl
-knots); `[calibration]`, how the points were obtained (companion.law_config.LawConfig). `load_law` applies
+smoothing_frames and headroom_mps; `[key_points]`; for kind "overfomo-cr-conditioned" also
+`[cl_expectation]` (cr and cl knots); `[calibration]`, how the points were obtained (companion.law_config.LawConfig). `load_law` applies
 the command line's precedence and warns when measured key points fly at another speed than they were
 measured for.
 """
