@@ -359,3 +359,36 @@ def test_cli_bad_class_weights_exit_2(tmp_path, capsys):
         main(["train", "--synthetic", "1000", "--class-weights", "1,1,-3", "--out", str(tmp_path / "run")])
     assert exited.value.code == 2 and "three positive numbers" in capsys.readouterr().err
     assert not (tmp_path / "run").exists()
+
+
+def test_ema_keeps_the_average_in_best_pt_and_resumes(toy_fields, tmp_path):
+    """--ema: validation scores the average and the raw weights; best.pt holds the average (not the raw
+    weights), last.pt carries it for --resume; a run without it cannot be resumed with it."""
+    base = dict(
+        data=(toy_fields,),
+        architecture="unet-tiny",
+        steps_per_epoch=3,
+        batch_size=2,
+        augment=AugmentConfig(crop_px=32),
+        precision="fp32",
+        val_tiles=4,
+        learning_rate=1e-2,
+    )
+    out = tmp_path / "run"
+    train(TrainConfig(out=out, epochs=1, ema_decay=0.5, **base))
+    history = json.loads((out / "history.jsonl").read_text())
+    assert {"iou_crop", "iou_weed"} <= set(history["raw"])
+    last = torch.load(out / "last.pt", weights_only=False)
+    best = torch.load(out / "best.pt", weights_only=False)
+    average = {k[len("module.") :]: v for k, v in last["ema"].items() if k.startswith("module.")}
+    name = next(k for k, v in average.items() if v.is_floating_point() and "running" not in k)
+    assert torch.equal(best["model"][name], average[name])
+    assert not torch.equal(last["model"][name], average[name])  # the raw weights moved past the average
+    train(TrainConfig(out=out, epochs=2, ema_decay=0.5, resume=True, **base))
+    assert int(torch.load(out / "last.pt", weights_only=False)["ema"]["n_averaged"]) == 6
+    plain = tmp_path / "plain"
+    train(TrainConfig(out=plain, epochs=1, **base))
+    with pytest.raises(UserError, match="without --ema"):
+        train(TrainConfig(out=plain, epochs=2, ema_decay=0.5, resume=True, **base))
+    with pytest.raises(UserError, match="--ema"):
+        TrainConfig(out=tmp_path / "x", epochs=1, ema_decay=1.0, **base)

@@ -47,6 +47,10 @@ class TrainConfig:
     # Cross-entropy weight per class (background, crop, weed); None: unweighted. A weed weight > 1 counters
     # the under-calling of the rare weed class that unweighted fine-tunes showed (docs/model.md, A/B runs).
     class_weights: tuple[float, float, float] | None = None
+    # Exponential moving average of the weights (and BatchNorm statistics), decay per step; None: off. With
+    # it, validation scores both and best.pt / the export hold the average: against the +-0.05 swings of
+    # weed IoU between epochs of small-batch CPU runs (docs/model.md).
+    ema_decay: float | None = None
     seed: int = 0
     exclude_fields: tuple[str, ...] = ()
     val_data: tuple[Path, ...] = ()
@@ -78,6 +82,8 @@ class TrainConfig:
             raise UserError(
                 f"--class-weights needs three positive numbers (background,crop,weed), got {self.class_weights}"
             )
+        if self.ema_decay is not None and not 0 < self.ema_decay < 1:
+            raise UserError(f"--ema must be in (0, 1), e.g. 0.995; got {self.ema_decay}")
         if self.init_from is not None and self.resume:
             raise UserError("--init-from starts a new run and --resume continues one: pass only one of them")
         if self.precision not in ("bf16", "fp32"):
@@ -294,6 +300,15 @@ def training_loss(config: TrainConfig):
     return loss_of
 
 
+def weight_average(model, decay: float | None):
+    """The EMA of `model`'s weights and buffers (torch's AveragedModel), or None when decay is None."""
+    if decay is None:
+        return None
+    from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
+
+    return AveragedModel(model, multi_avg_fn=get_ema_multi_avg_fn(decay), use_buffers=True)
+
+
 def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> dict:
     """Train (or resume) and export the best checkpoint; returns the final summary. `progress` counts each
     epoch's steps (task "epoch E/N"), with the running loss."""
@@ -323,6 +338,7 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.learning_rate)
+    average = weight_average(model, config.ema_decay)
     start_epoch, best_score, history = 0, -1.0, []
     last_path = out / CHECKPOINT_LAST
     if config.resume:
@@ -335,6 +351,10 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             )
         model.load_state_dict(checkpoint["model"])
         optimizer.load_state_dict(checkpoint["optimizer"])
+        if average is not None:
+            if checkpoint.get("ema") is None:
+                raise UserError(f"--resume: {last_path} was trained without --ema; resume it without --ema")
+            average.load_state_dict(checkpoint["ema"])
         start_epoch, best_score, history = (
             checkpoint["epoch"] + 1,
             checkpoint["best_score"],
@@ -372,9 +392,14 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()
+            if average is not None:
+                average.update_parameters(model)
             losses.append(loss.item())
             progress(task, step + 1, config.steps_per_epoch, f"loss={np.mean(losses[-20:]):.3f}")
         metrics = evaluate(model, split.val, precision=config.precision)
+        raw_metrics = None
+        if average is not None:  # the average is what is kept; the raw weights' IoU is logged beside it
+            raw_metrics, metrics = metrics, evaluate(average.module, split.val, precision=config.precision)
         record = {
             "epoch": epoch + 1,
             "loss": float(np.mean(losses)),
@@ -382,14 +407,18 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             "seconds": round(time.monotonic() - started, 1),
             **metrics,
         }
+        if raw_metrics is not None:
+            record["raw"] = raw_metrics
         history.append(record)
         score = _score(metrics)
         is_best = score > best_score
         best_score = max(best_score, score)
+        kept = model if average is None else average.module
         checkpoint = {
             "architecture": config.architecture,
             "model": model.state_dict(),
             "optimizer": optimizer.state_dict(),
+            "ema": None if average is None else average.state_dict(),
             "epoch": epoch,
             "best_score": best_score,
             "history": history,
@@ -400,7 +429,7 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             _save_atomic(
                 {
                     "architecture": config.architecture,
-                    "model": model.state_dict(),
+                    "model": kept.state_dict(),
                     "epoch": epoch,
                     "metrics": metrics,
                     "config": _config_record(config),
@@ -410,13 +439,16 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
         with open(out / HISTORY_FILE, "a") as fh:
             fh.write(json.dumps(record) + "\n")
         logger.info(
-            "epoch %d/%d loss %.4f  val IoU background %.3f crop %.3f weed %.3f  (%.0f s)%s",
+            "epoch %d/%d loss %.4f  val IoU background %.3f crop %.3f weed %.3f%s  (%.0f s)%s",
             epoch + 1,
             config.epochs,
             record["loss"],
             metrics["iou_background"],
             metrics["iou_crop"],
             metrics["iou_weed"],
+            ""
+            if raw_metrics is None
+            else f" (EMA; raw weights crop {raw_metrics['iou_crop']:.3f} weed {raw_metrics['iou_weed']:.3f})",
             record["seconds"],
             "  best" if is_best else "",
         )
@@ -454,6 +486,7 @@ def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "
         "lr_schedule": config.get("lr_schedule"),
         "loss": config.get("loss"),
         "class_weights": config.get("class_weights"),
+        "ema_decay": config.get("ema_decay"),
         "data": config.get("data"),
         "exclude_fields": config.get("exclude_fields"),
         "validation_iou": {k[4:]: v for k, v in metrics.items() if k.startswith("iou_")},

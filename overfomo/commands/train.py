@@ -152,6 +152,13 @@ def register(subparsers) -> None:
         metavar="BG,CROP,WEED",
         help="cross-entropy weight per class, e.g. 1,1,3.5 (default: unweighted)",
     )
+    parser.add_argument(
+        "--ema",
+        type=float,
+        metavar="DECAY",
+        help="keep an exponential moving average of the weights (decay per step, e.g. 0.995): validated "
+        "beside the raw weights, and what best.pt and the export hold (default: off)",
+    )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
         "--exclude-field",
@@ -260,6 +267,7 @@ def run(args) -> int:
         lr_schedule=args.lr_schedule,
         loss=args.loss,
         class_weights=args.class_weights,
+        ema_decay=args.ema,
         seed=args.seed,
         exclude_fields=tuple(args.exclude_field),
         val_data=tuple(args.val_data),
