@@ -25,7 +25,7 @@ done
 $OV train --synthetic 1000-1015 --synthetic-size 20x30 --val-data "$HELD_OUT/val" --lr 3e-4 --lr-schedule cosine \
     --blur-probability 0.3 --seed 1000 --out "$OUT/stage1" --epochs 24 --stop-after 5 --steps-per-epoch 50 \
     --batch-size 8 --weed-focus 0.3 --precision fp32 --threads 1 --init-from runs/default-v2.pt
-$OV train --data "$OUT/stage1/data" --val-data "$HELD_OUT/val" --lr 2e-4 --lr-schedule cosine --blur-probability 0.3 \
+$OV train --synthetic 1000-1015 --synthetic-size 20x30 --val-data "$HELD_OUT/val" --lr 2e-4 --lr-schedule cosine --blur-probability 0.3 \
     --weed-focus 0.3 --class-weights 1,1,3 --seed 1001 --out "$OUT/stage2" --epochs 20 --stop-after 1 \
     --steps-per-epoch 50 --batch-size 8 --precision fp32 --threads 1 --init-from "$OUT/stage1/last.pt"
 $OV train --export "$OUT/stage2/best.pt" --out companion/models/default.onnx

@@ -392,3 +392,98 @@ def test_ema_keeps_the_average_in_best_pt_and_resumes(toy_fields, tmp_path):
         train(TrainConfig(out=plain, epochs=2, ema_decay=0.5, resume=True, **base))
     with pytest.raises(UserError, match="--ema"):
         TrainConfig(out=tmp_path / "x", epochs=1, ema_decay=1.0, **base)
+
+
+def test_worker_processes_cut_the_same_batches_as_this_process(toy_fields):
+    from ground_tools.training.train import EpochBatches, epoch_batches, make_region
+
+    rasters = load_sources([toy_fields])
+    batches = EpochBatches(
+        regions=[make_region(r, (0, r.labels.shape[0])) for r in rasters],
+        seed=3,
+        epoch=2,
+        steps=4,
+        batch_size=2,
+        augment=AugmentConfig(crop_px=32),
+    )
+    here = list(epoch_batches(batches, 0, pin_memory=False))
+    there = list(epoch_batches(batches, 2, pin_memory=False))
+    assert len(here) == len(there) == 4
+    for (image_a, labels_a), (image_b, labels_b) in zip(here, there, strict=True):
+        assert np.array_equal(image_a, image_b) and np.array_equal(labels_a, labels_b)
+    assert not np.array_equal(here[0][0], here[1][0])  # each batch its own stream
+    with pytest.raises(IndexError):
+        batches[4]
+
+
+def test_training_on_synthetic_fields_drawn_in_memory_stops_at_max_minutes(tmp_path):
+    """--synthetic / --val-synthetic draw the fields in memory (nothing written but the run); --max-minutes
+    ends the run after the epoch past which another would not fit, and --resume continues it."""
+    out = tmp_path / "run"
+    base = dict(
+        out=out,
+        synthetic=(1000, 1001),
+        val_synthetic=(1900,),
+        synthetic_size_m=(3.0, 3.0),
+        architecture="unet-tiny",
+        epochs=3,
+        steps_per_epoch=1,
+        batch_size=2,
+        augment=AugmentConfig(crop_px=64),
+        precision="fp32",
+        val_tiles=2,
+        workers=2,
+        device="cpu",
+    )
+    train(TrainConfig(max_minutes=1e-6, **base))
+    history = [json.loads(line) for line in (out / "history.jsonl").read_text().splitlines()]
+    assert [h["epoch"] for h in history] == [1]
+    assert sorted(p.name for p in out.iterdir()) == [
+        "best.pt",
+        "history.jsonl",
+        "last.pt",
+        "model.json",
+        "model.onnx",
+        "model.pt",
+    ]
+    metadata = json.loads((out / "model.json").read_text())
+    assert metadata["training"]["synthetic"] == [1000, 1001]
+    train(TrainConfig(resume=True, **base))
+    history = [json.loads(line) for line in (out / "history.jsonl").read_text().splitlines()]
+    assert [h["epoch"] for h in history] == [1, 2, 3]
+
+
+@pytest.mark.parametrize(
+    ("change", "match"),
+    [
+        ({"device": "tpu"}, "unknown --device"),
+        ({"workers": -1}, "--workers"),
+        ({"max_minutes": 0.0}, "--max-minutes"),
+        ({"synthetic": ()}, "no training data"),
+    ],
+)
+def test_bad_device_workers_and_limits_are_user_errors(change, match, tmp_path):
+    settings = {"out": tmp_path / "run", "synthetic": (1000,), **change}
+    with pytest.raises(UserError, match=match):
+        TrainConfig(**settings)
+    assert not (tmp_path / "run").exists()
+
+
+@pytest.mark.skipif(torch.cuda.is_available(), reason="this machine has a CUDA GPU")
+def test_cuda_without_a_gpu_is_a_one_line_error(tmp_path, capsys):
+    code = main(
+        [
+            "train",
+            "--synthetic",
+            "1000",
+            "--synthetic-size",
+            "3x3",
+            "--device",
+            "cuda",
+            "--out",
+            str(tmp_path / "run"),
+        ]
+    )
+    assert code == 2
+    assert "torch sees no CUDA GPU" in capsys.readouterr().err
+    assert not (tmp_path / "run").exists()

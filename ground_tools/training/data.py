@@ -19,6 +19,7 @@ the drone sees.
 from __future__ import annotations
 
 import logging
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -165,6 +166,24 @@ def synthetic_camera_raster(
     image, labels, _ = synthesize(seed, round(size_m[0] / gsd_m), round(size_m[1] / gsd_m), gsd_m)
     image, labels = camera_view(image, labels, raster_gsd_m=gsd_m, camera_gsd_m=camera_gsd_m)
     return LabelledRaster(field=f"synthetic-{seed}", name="orthomosaic", image=image, labels=labels)
+
+
+def synthetic_camera_rasters(
+    seeds: Sequence[int],
+    size_m: tuple[float, float],
+    *,
+    gsd_m: float = ORTHOMOSAIC_GSD_M,
+    workers: int = 1,
+) -> list[LabelledRaster]:
+    """`synthetic_camera_raster` for each seed, in order; drawn in `workers` processes when more than one
+    (a 20 x 30 m field takes about 5 s on one core)."""
+    if workers <= 1 or len(seeds) <= 1:
+        return [synthetic_camera_raster(seed, size_m, gsd_m=gsd_m) for seed in seeds]
+    from concurrent.futures import ProcessPoolExecutor
+    from functools import partial
+
+    with ProcessPoolExecutor(max_workers=min(workers, len(seeds))) as pool:
+        return list(pool.map(partial(synthetic_camera_raster, size_m=size_m, gsd_m=gsd_m), seeds))
 
 
 def _load_field_folder(folder: Path, camera_gsd_m: float | None) -> list[LabelledRaster]:

@@ -1,5 +1,6 @@
 """The training loop: random augmented crops from labelled rasters, Adam, validation IoU per class each
-epoch, a checkpoint every epoch, and resume after an interruption.
+epoch, a checkpoint every epoch, and resume after an interruption. It runs on the CPU or a CUDA GPU
+(`device`); there, worker processes cut the crops (`workers`) so that the GPU does not wait for them.
 
 Validation never sees training pixels: with `val_data` it is those fields; otherwise the last
 `val_fraction` of each large raster's rows (a strip the training crops never reach), or every k-th tile of a
@@ -18,7 +19,12 @@ from pathlib import Path
 import numpy as np
 
 from ground_tools.training.augment import AugmentConfig, sample_crop
-from ground_tools.training.data import LabelledRaster, load_sources
+from ground_tools.training.data import (
+    ORTHOMOSAIC_GSD_M,
+    LabelledRaster,
+    load_sources,
+    synthetic_camera_rasters,
+)
 from ground_tools.training.export import base_metadata, export_model_files
 from ground_tools.training.model import CLASS_NAMES, DEFAULT_ARCHITECTURE, NUM_CLASSES, build_model
 from mission.errors import UserError
@@ -27,6 +33,7 @@ from mission.progress import ProgressCallback, no_progress
 
 logger = logging.getLogger(__name__)
 
+DEVICES = ("auto", "cpu", "cuda")
 CHECKPOINT_LAST = "last.pt"
 CHECKPOINT_BEST = "best.pt"
 HISTORY_FILE = "history.jsonl"
@@ -34,8 +41,14 @@ HISTORY_FILE = "history.jsonl"
 
 @dataclass(frozen=True, kw_only=True)
 class TrainConfig:
-    data: tuple[Path, ...]
+    data: tuple[Path, ...] = ()
     out: Path
+    # Synthetic fields drawn in memory (seeds >= 1000) at synthetic_gsd_m and seen at the camera's GSD, as
+    # flights see them: beside `data` or instead of it. val_synthetic: the same for validation.
+    synthetic: tuple[int, ...] = ()
+    val_synthetic: tuple[int, ...] = ()
+    synthetic_size_m: tuple[float, float] = (30.0, 40.0)
+    synthetic_gsd_m: float = ORTHOMOSAIC_GSD_M
     architecture: str = DEFAULT_ARCHITECTURE
     epochs: int = 20
     steps_per_epoch: int = 100
@@ -59,6 +72,12 @@ class TrainConfig:
     augment: AugmentConfig = field(default_factory=AugmentConfig)
     precision: str = "bf16"  # "bf16" autocast (AMX on recent Xeons, 3x faster here) or "fp32"
     threads: int = 2
+    device: str = "auto"  # "auto" (CUDA where torch sees a GPU, else the CPU), "cpu" or "cuda"
+    # Processes that cut the crops (0: this process) and draw the synthetic fields; a GPU needs several.
+    workers: int = 0
+    max_minutes: float | None = (
+        None  # stop after the last epoch that ends within this (continue with --resume)
+    )
     resume: bool = False
     init_from: Path | None = None  # start from these weights (a state dict or a run checkpoint): fine-tuning
     stop_after_epoch: int | None = None  # end this invocation after that epoch (resume later)
@@ -66,6 +85,14 @@ class TrainConfig:
     command: str = ""  # the command line, recorded in the exported metadata
 
     def __post_init__(self) -> None:
+        if not self.data and not self.synthetic:
+            raise UserError("no training data: pass --data DIR (repeatable) and/or --synthetic SEEDS")
+        if self.device not in DEVICES:
+            raise UserError(f"unknown --device {self.device!r}; choose {', '.join(DEVICES)}")
+        if self.workers < 0:
+            raise UserError(f"--workers must be 0 or more, got {self.workers}")
+        if self.max_minutes is not None and not (self.max_minutes > 0 and math.isfinite(self.max_minutes)):
+            raise UserError(f"--max-minutes must be a positive number, got {self.max_minutes}")
         if self.epochs < 1 or self.steps_per_epoch < 1 or self.batch_size < 1:
             raise UserError("--epochs, --steps-per-epoch and --batch-size must be at least 1")
         if self.augment.crop_px % 32:
@@ -191,14 +218,83 @@ def sample_batch(
     return np.stack(images), np.stack(labels)
 
 
-def to_input_tensor(images: np.ndarray):
-    """uint8 N x H x W x 3 RGB to the normalised float N x 3 x H x W tensor the model takes."""
+@dataclass(frozen=True)
+class EpochBatches:
+    """The training batches of one epoch, as a sequence: batch i is drawn from its own random stream
+    (seed, epoch, i), so that worker processes, a resumed run and a run in this process all draw the same
+    crops. A map-style dataset for torch's DataLoader (which cuts them in `workers` processes)."""
+
+    regions: list[TrainRegion]
+    seed: int
+    epoch: int
+    steps: int
+    batch_size: int
+    augment: AugmentConfig
+
+    def __len__(self) -> int:
+        return self.steps
+
+    def __getitem__(self, step: int) -> tuple[np.ndarray, np.ndarray]:
+        if not 0 <= step < self.steps:
+            raise IndexError(step)
+        rng = np.random.default_rng([self.seed, self.epoch, step])
+        return sample_batch(self.regions, rng, self.batch_size, self.augment)
+
+
+def _as_is(batch):
+    return batch
+
+
+def _quiet_worker(_worker_id: int) -> None:
+    """One thread per crop-cutting worker: the workers are the parallelism."""
+    import cv2
+    import torch
+
+    cv2.setNumThreads(1)
+    torch.set_num_threads(1)
+
+
+def epoch_batches(batches: EpochBatches, workers: int, *, pin_memory: bool):
+    """The epoch's batches in order: cut here (workers 0) or by `workers` processes ahead of the training."""
+    if workers == 0:
+        return (batches[step] for step in range(len(batches)))
+    from torch.utils.data import DataLoader
+
+    return iter(
+        DataLoader(
+            batches,
+            batch_size=None,
+            shuffle=False,
+            num_workers=workers,
+            collate_fn=_as_is,
+            worker_init_fn=_quiet_worker,
+            prefetch_factor=4,
+            pin_memory=pin_memory,
+        )
+    )
+
+
+def training_device(name: str) -> str:
+    """The torch device to train on: `name`, or for "auto" CUDA where torch sees a GPU, else the CPU."""
+    import torch
+
+    if name == "auto":
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    if name == "cuda" and not torch.cuda.is_available():
+        raise UserError("--device cuda: torch sees no CUDA GPU here; use --device cpu (or auto)")
+    return name
+
+
+def to_input_tensor(images: np.ndarray, device: str = "cpu"):
+    """uint8 N x H x W x 3 RGB to the normalised float N x 3 x H x W tensor the model takes, on `device`
+    (the uint8 batch travels, a quarter of the float one)."""
     import torch
 
     meta = base_metadata(DEFAULT_ARCHITECTURE)["input"]
-    x = torch.from_numpy(np.ascontiguousarray(images)).permute(0, 3, 1, 2).float() * meta["scale"]
-    mean = torch.tensor(meta["mean"]).view(1, 3, 1, 1)
-    std = torch.tensor(meta["std"]).view(1, 3, 1, 1)
+    x = torch.from_numpy(np.ascontiguousarray(images)).to(device, non_blocking=True)
+    x = x.permute(0, 3, 1, 2).float() * meta["scale"]
+    mean = torch.tensor(meta["mean"], device=device).view(1, 3, 1, 1)
+    std = torch.tensor(meta["std"], device=device).view(1, 3, 1, 1)
     return ((x - mean) / std).contiguous(memory_format=torch.channels_last)
 
 
@@ -215,17 +311,22 @@ def iou_from_confusion(confusion: np.ndarray) -> list[float]:
 
 
 def evaluate(
-    model, tiles: list[tuple[np.ndarray, np.ndarray]], *, precision: str, batch_size: int = 8
+    model,
+    tiles: list[tuple[np.ndarray, np.ndarray]],
+    *,
+    precision: str,
+    batch_size: int = 8,
+    device: str = "cpu",
 ) -> dict:
     import torch
 
     model.eval()
     confusion = np.zeros((NUM_CLASSES, NUM_CLASSES), dtype=np.int64)
-    with torch.no_grad(), torch.autocast("cpu", dtype=torch.bfloat16, enabled=precision == "bf16"):
+    with torch.no_grad(), torch.autocast(device, dtype=torch.bfloat16, enabled=precision == "bf16"):
         for start in range(0, len(tiles), batch_size):
             chunk = tiles[start : start + batch_size]
-            logits = model(to_input_tensor(np.stack([t[0] for t in chunk])))
-            pred = logits.float().argmax(1).numpy()
+            logits = model(to_input_tensor(np.stack([t[0] for t in chunk]), device))
+            pred = logits.float().argmax(1).cpu().numpy()
             confusion += confusion_counts(pred, np.stack([t[1] for t in chunk]))
     model.train()
     iou = iou_from_confusion(confusion)
@@ -276,6 +377,8 @@ def _config_record(config: TrainConfig) -> dict:
     record["data"] = [str(p) for p in config.data]
     record["val_data"] = [str(p) for p in config.val_data]
     record["out"] = str(config.out)
+    record["synthetic"] = list(config.synthetic)
+    record["val_synthetic"] = list(config.val_synthetic)
     record["init_from"] = None if config.init_from is None else str(config.init_from)
     return record
 
@@ -284,13 +387,13 @@ def _score(metrics: dict) -> float:
     return float(np.nanmean([metrics["iou_crop"], metrics["iou_weed"]]))
 
 
-def training_loss(config: TrainConfig):
+def training_loss(config: TrainConfig, device: str = "cpu"):
     """The loss of `config` as a function of (N x C x H x W logits, N x H x W labels): cross-entropy, with the
     class weights if any, plus Dice for "ce+dice"."""
     import segmentation_models_pytorch as smp
     import torch
 
-    weight = None if config.class_weights is None else torch.tensor(config.class_weights)
+    weight = None if config.class_weights is None else torch.tensor(config.class_weights, device=device)
     dice = smp.losses.DiceLoss(mode="multiclass") if config.loss == "ce+dice" else None
 
     def loss_of(logits, labels):
@@ -314,10 +417,15 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
     epoch's steps (task "epoch E/N"), with the running loss."""
     import torch
 
+    device = training_device(config.device)
     torch.set_num_threads(config.threads)
     torch.manual_seed(config.seed)
-    rasters = load_sources(list(config.data), exclude_fields=config.exclude_fields)
-    val_rasters = load_sources(list(config.val_data)) if config.val_data else None
+    rasters = load_sources(list(config.data), exclude_fields=config.exclude_fields) if config.data else []
+    if config.exclude_fields and not config.data:
+        raise UserError("--exclude-field names fields of --data, and no --data was given")
+    rasters += _synthetic(config, config.synthetic, "training")
+    val_rasters = load_sources(list(config.val_data)) if config.val_data else []
+    val_rasters = (val_rasters + _synthetic(config, config.val_synthetic, "validation")) or None
     split = split_rasters(
         rasters,
         val_rasters=val_rasters,
@@ -331,10 +439,14 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
         "training on %d field(s) (%s), %d validation tiles", len(fields), ", ".join(fields), len(split.val)
     )
 
-    model = build_model(config.architecture).to(memory_format=torch.channels_last)
+    model = build_model(config.architecture)
     if config.init_from is not None:  # checked before anything is written
         load_initial_weights(Path(config.init_from), model, config.architecture)
         logger.info("starting from the weights in %s", config.init_from)
+    model = model.to(device).to(memory_format=torch.channels_last)
+    if device == "cuda":
+        torch.backends.cudnn.benchmark = True  # one crop size: let cuDNN pick its fastest kernels once
+    logger.info("training on %s (%s precision), %d crop worker(s)", device, config.precision, config.workers)
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.learning_rate)
@@ -366,26 +478,33 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             f"{out} already holds a training run ({last_path}); pass --resume or choose another --out"
         )
 
-    loss_of = training_loss(config)
+    loss_of = training_loss(config, device)
     total_steps = config.epochs * config.steps_per_epoch
     model.train()
     last_epoch = (
         config.epochs if config.stop_after_epoch is None else min(config.epochs, config.stop_after_epoch)
     )
+    run_started = time.monotonic()
     for epoch in range(start_epoch, last_epoch):
-        rng = np.random.default_rng(
-            [config.seed, epoch]
-        )  # per-epoch stream: a resumed run draws the same crops
+        batches = EpochBatches(
+            regions=split.train,
+            seed=config.seed,
+            epoch=epoch,
+            steps=config.steps_per_epoch,
+            batch_size=config.batch_size,
+            augment=config.augment,
+        )
         started, losses = time.monotonic(), []
         task = f"epoch {epoch + 1}/{config.epochs}"
         progress(task, 0, config.steps_per_epoch)
-        for step in range(config.steps_per_epoch):
+        stream = epoch_batches(batches, config.workers, pin_memory=device == "cuda")
+        for step, (images, labels) in enumerate(stream):
             lr = learning_rate_at(config, epoch * config.steps_per_epoch + step, total_steps)
             for group in optimizer.param_groups:
                 group["lr"] = lr
-            images, labels = sample_batch(split.train, rng, config.batch_size, config.augment)
-            x, y = to_input_tensor(images), torch.from_numpy(labels.astype(np.int64))
-            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=config.precision == "bf16"):
+            x = to_input_tensor(images, device)
+            y = torch.from_numpy(labels.astype(np.int64)).to(device, non_blocking=True)
+            with torch.autocast(device, dtype=torch.bfloat16, enabled=config.precision == "bf16"):
                 logits = model(x)
             logits = logits.float()
             loss = loss_of(logits, y)
@@ -396,10 +515,11 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
                 average.update_parameters(model)
             losses.append(loss.item())
             progress(task, step + 1, config.steps_per_epoch, f"loss={np.mean(losses[-20:]):.3f}")
-        metrics = evaluate(model, split.val, precision=config.precision)
+        metrics = evaluate(model, split.val, precision=config.precision, device=device)
         raw_metrics = None
         if average is not None:  # the average is what is kept; the raw weights' IoU is logged beside it
-            raw_metrics, metrics = metrics, evaluate(average.module, split.val, precision=config.precision)
+            raw_metrics = metrics
+            metrics = evaluate(average.module, split.val, precision=config.precision, device=device)
         record = {
             "epoch": epoch + 1,
             "loss": float(np.mean(losses)),
@@ -452,7 +572,31 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             record["seconds"],
             "  best" if is_best else "",
         )
+        if config.max_minutes is not None and epoch + 1 < last_epoch:
+            elapsed = time.monotonic() - run_started
+            if elapsed + record["seconds"] > 60 * config.max_minutes:  # the next epoch would end past it
+                logger.info(
+                    "stopping after epoch %d: another would end past --max-minutes %g; continue with --resume",
+                    epoch + 1,
+                    config.max_minutes,
+                )
+                break
     return export_checkpoint(out / CHECKPOINT_BEST, out / config.export_name)
+
+
+def _synthetic(config: TrainConfig, seeds: tuple[int, ...], purpose: str) -> list[LabelledRaster]:
+    if not seeds:
+        return []
+    logger.info(
+        "drawing %d synthetic %s field(s) of %g x %g m at %g m/px, seen at the camera's GSD",
+        len(seeds),
+        purpose,
+        *config.synthetic_size_m,
+        config.synthetic_gsd_m,
+    )
+    return synthetic_camera_rasters(
+        seeds, config.synthetic_size_m, gsd_m=config.synthetic_gsd_m, workers=max(1, config.workers)
+    )
 
 
 def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "") -> dict:
@@ -488,6 +632,7 @@ def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "
         "class_weights": config.get("class_weights"),
         "ema_decay": config.get("ema_decay"),
         "data": config.get("data"),
+        "synthetic": config.get("synthetic"),
         "exclude_fields": config.get("exclude_fields"),
         "validation_iou": {k[4:]: v for k, v in metrics.items() if k.startswith("iou_")},
     }

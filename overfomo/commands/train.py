@@ -3,15 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import logging
 import shlex
 import sys
 from pathlib import Path
 
 from ground_tools.training.data import CAMERA_GSD_M, ORTHOMOSAIC_GSD_M
 from mission.errors import UserError
-
-logger = logging.getLogger(__name__)
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -71,8 +68,11 @@ def register(subparsers) -> None:
             "end OUT/model.onnx + model.json + model.pt are exported from the best epoch.\n\n"
             "Data (--data, repeatable): field folders (orthomosaic.tif + labels.tif or labels.png), WeedMap\n"
             "orthomosaic folders (composite-png/RGB.png + groundtruth/), WeedMap tile folders (tile/RGB or\n"
-            "tile/R,G,B + groundtruth/), or folders of those; --synthetic SEEDS writes synthetic fields into\n"
-            "OUT/data first. Validation: --val-data fields, else the last --val-fraction of each field's rows.\n\n"
+            "tile/R,G,B + groundtruth/), or folders of those; --synthetic SEEDS draws synthetic fields in memory\n"
+            "(about 5 s each). Validation: --val-data / --val-synthetic fields, else the last --val-fraction of\n"
+            "each field's rows.\n\n"
+            "On a CUDA GPU (--device auto takes one where torch sees it), bf16, with --workers processes cutting\n"
+            "the crops: scripts/train_on_gpu.sh is the recipe.\n\n"
             "Export only: overfomo train --export OUT/best.pt --out model.onnx\n"
             "Temperature scaling of an exported model on held-out fields (frames blurred by 1-11 px), written\n"
             "into its NAME.json: overfomo train --fit-temperature model.onnx --synthetic 1900-1901\n"
@@ -91,7 +91,7 @@ def register(subparsers) -> None:
     parser.add_argument(
         "--synthetic",
         metavar="SEEDS",
-        help="also generate synthetic fields with these seeds (>= 1000), e.g. 1000-1011",
+        help="also train on synthetic fields with these seeds (>= 1000), e.g. 1000-1011, drawn in memory",
     )
     parser.add_argument(
         "--synthetic-size",
@@ -175,6 +175,11 @@ def register(subparsers) -> None:
         metavar="DIR",
         help="validation fields (default: a held-out strip of each training field)",
     )
+    parser.add_argument(
+        "--val-synthetic",
+        metavar="SEEDS",
+        help="validate on synthetic fields with these seeds (>= 1000, not trained on), e.g. 1900-1901",
+    )
     parser.add_argument("--val-fraction", type=float, default=0.15)
     parser.add_argument(
         "--blur-probability",
@@ -198,6 +203,26 @@ def register(subparsers) -> None:
         help="bf16 autocast (default; ~3x faster on CPUs with AMX) or fp32",
     )
     parser.add_argument("--threads", type=_positive_int, default=2, help="torch CPU threads (default 2)")
+    parser.add_argument(
+        "--device",
+        choices=("auto", "cpu", "cuda"),
+        default="auto",
+        help="where to train: auto (a CUDA GPU where torch sees one, else the CPU; default), cpu or cuda",
+    )
+    parser.add_argument(
+        "--workers",
+        type=int,
+        default=0,
+        help="processes that cut the crops ahead of the training and draw the synthetic fields (default 0: "
+        "this process, enough on a CPU; a GPU needs several)",
+    )
+    parser.add_argument(
+        "--max-minutes",
+        type=float,
+        metavar="MIN",
+        help="stop after the last epoch that ends within MIN minutes (the schedule still spans --epochs); "
+        "continue with --resume",
+    )
     parser.add_argument("--resume", action="store_true", help="continue the run in --out from its last.pt")
     parser.add_argument(
         "--init-from",
@@ -207,19 +232,6 @@ def register(subparsers) -> None:
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar (logs one line an epoch)")
     parser.set_defaults(handler=run)
-
-
-def _write_synthetic_fields(seeds: list[int], folder: Path, size: tuple[float, float], gsd_m: float) -> Path:
-    from mission.synth import write_synthetic_field
-
-    folder.mkdir(parents=True, exist_ok=True)
-    for seed in seeds:
-        target = folder / f"synthetic-{seed}"
-        if (target / "labels.tif").exists():
-            continue  # deterministic per seed: a resumed run reuses it
-        logger.info("writing synthetic field seed %d (%s x %s m at %s m/px)", seed, *size, gsd_m)
-        write_synthetic_field(target, seed=seed, size_m=size, gsd_m=gsd_m)
-    return folder
 
 
 def run(args) -> int:
@@ -240,24 +252,18 @@ def run(args) -> int:
         for path in result["paths"].values():
             print(path)
         return 0
-    data = list(args.data)
-    if args.synthetic:
-        from overfomo.commands.field import parse_size
+    from overfomo.commands.field import parse_size
 
-        seeds = parse_seeds(args.synthetic)
-        data.append(
-            _write_synthetic_fields(
-                seeds, args.out / "data", parse_size(args.synthetic_size), args.synthetic_gsd
-            )
-        )
-    if not data:
-        raise UserError("no training data: pass --data DIR (repeatable) and/or --synthetic SEEDS")
     if not 0 <= args.weed_focus <= 1:
         raise UserError(f"--weed-focus must be in [0, 1], got {args.weed_focus}")
     if not 0 <= args.blur_probability <= 1:
         raise UserError(f"--blur-probability must be in [0, 1], got {args.blur_probability}")
     config = TrainConfig(
-        data=tuple(data),
+        data=tuple(args.data),
+        synthetic=tuple(parse_seeds(args.synthetic)) if args.synthetic else (),
+        val_synthetic=tuple(parse_seeds(args.val_synthetic)) if args.val_synthetic else (),
+        synthetic_size_m=parse_size(args.synthetic_size),
+        synthetic_gsd_m=args.synthetic_gsd,
         out=args.out,
         architecture=args.architecture,
         epochs=args.epochs,
@@ -278,6 +284,9 @@ def run(args) -> int:
         stop_after_epoch=args.stop_after,
         precision=args.precision,
         threads=args.threads,
+        device=args.device,
+        workers=args.workers,
+        max_minutes=args.max_minutes,
         resume=args.resume,
         init_from=args.init_from,
         command=command,
@@ -292,20 +301,17 @@ def run(args) -> int:
     return 0
 
 
-def _synthetic_rasters(seeds: list[int], size: tuple[float, float], gsd_m: float):
-    from ground_tools.training.data import synthetic_camera_raster
-
-    return [synthetic_camera_raster(seed, size, gsd_m=gsd_m) for seed in seeds]
-
-
 def _held_out_rasters(args, option: str) -> list:
-    from ground_tools.training.data import load_sources
+    from ground_tools.training.data import load_sources, synthetic_camera_rasters
     from overfomo.commands.field import parse_size
 
     rasters = load_sources(list(args.data)) if args.data else []
     if args.synthetic:
-        rasters += _synthetic_rasters(
-            parse_seeds(args.synthetic), parse_size(args.synthetic_size), args.synthetic_gsd
+        rasters += synthetic_camera_rasters(
+            parse_seeds(args.synthetic),
+            parse_size(args.synthetic_size),
+            gsd_m=args.synthetic_gsd,
+            workers=max(1, args.workers),
         )
     if not rasters:
         raise UserError(f"{option} needs held-out fields: --data DIR and/or --synthetic SEEDS")
