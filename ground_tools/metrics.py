@@ -10,7 +10,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import astuple, dataclass
 
 import numpy as np
 
@@ -115,4 +115,57 @@ def confusion_matrix(predicted: np.ndarray, truth: np.ndarray, *, n_classes: int
     keep = (p < n_classes) & (t < n_classes)
     return np.bincount(t[keep] * n_classes + p[keep], minlength=n_classes * n_classes).reshape(
         n_classes, n_classes
+    )
+
+
+@dataclass(frozen=True)
+class ThinClassCounts:
+    """Pixel counts of one class, strict and with a 1-pixel tolerance. A truth pixel is "thin" when no 3 x 3
+    block of the class covers it (a structure under 3 px wide, e.g. a grass blade at the camera's GSD). With
+    the tolerance (as boundary F-scores count), a predicted pixel is right when truth lies within 1 px (8
+    neighbours) and a truth pixel is found when a prediction does."""
+
+    truth: int
+    thin: int
+    thin_found: int  # thin truth pixels predicted as the class (strict)
+    wide_found: int
+    false_calls: int  # predicted, not truth (strict)
+    false_calls_next_to_truth: int  # of those, within 1 px of a truth pixel
+    found_within_1px: int  # truth pixels with a prediction within 1 px
+    false_calls_beyond_1px: int
+
+    def __add__(self, other: ThinClassCounts) -> ThinClassCounts:
+        return ThinClassCounts(*(a + b for a, b in zip(astuple(self), astuple(other), strict=True)))
+
+    @property
+    def iou(self) -> float:
+        found = self.thin_found + self.wide_found
+        return found / max(self.truth + self.false_calls, 1)
+
+    @property
+    def iou_within_1px(self) -> float:
+        return self.found_within_1px / max(self.truth + self.false_calls_beyond_1px, 1)
+
+
+def thin_class_counts(predicted: np.ndarray, truth: np.ndarray, cls: int) -> ThinClassCounts:
+    """`ThinClassCounts` of class `cls` in one predicted / truth label map pair."""
+    from scipy import ndimage
+
+    _check_same_shape(predicted=predicted, truth=truth)
+    block = np.ones((3, 3), dtype=bool)
+    is_truth, is_called = truth == cls, predicted == cls
+    wide = ndimage.binary_dilation(ndimage.binary_erosion(is_truth, block), block) & is_truth
+    thin = is_truth & ~wide
+    near_truth = ndimage.binary_dilation(is_truth, block)
+    near_call = ndimage.binary_dilation(is_called, block)
+    false = is_called & ~is_truth
+    return ThinClassCounts(
+        truth=int(is_truth.sum()),
+        thin=int(thin.sum()),
+        thin_found=int((thin & is_called).sum()),
+        wide_found=int((wide & is_called).sum()),
+        false_calls=int(false.sum()),
+        false_calls_next_to_truth=int((false & near_truth).sum()),
+        found_within_1px=int((is_truth & near_call).sum()),
+        false_calls_beyond_1px=int((is_called & ~near_truth).sum()),
     )

@@ -2,7 +2,8 @@
 
 On held-out synthetic frames (480 x 640, rendered at the camera's GSD from 1 cm fields; seeds the model
 never trained on and never validated on):
-- IoU crop / weed without blur;
+- IoU crop / weed without blur, and where the weed IoU is lost: the share of weed pixels in structures under
+  3 px wide, how many of them and of the wider ones are found, and the IoU with a 1-px tolerance;
 - mean cl (and IoU) against vertical blur of 1, 3, 5, 7, 9, 11 px, before and after temperature scaling;
 - the expected calibration error before and after (pixels pooled over all blur lengths);
 - the law's cl key points calibrated to the model as `overfomo calibrate-law` fits them (frames with cr >=
@@ -16,6 +17,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +28,7 @@ from companion.g_law import KeyPoints, g_value
 from companion.perception import DEFAULT_MODEL, Segmenter, frame_metrics, softmax_hwc
 from ground_tools.calibration import calibrate_key_points
 from ground_tools.law_calibration import DEFAULT_MIN_CR
+from ground_tools.metrics import ThinClassCounts, thin_class_counts
 from ground_tools.probability_calibration import expected_calibration_error
 from ground_tools.speed_sweep import calibration_speeds
 from mission.motion_blur import blur_length_px, motion_blur
@@ -163,6 +166,23 @@ def main() -> int:
         f"per frame (after): {share:.0%} of frames"
     )
     print(f"ECE (15 bins, pixels pooled over blur 1-11 px): before {ece_before:.4f}, after {ece_after:.4f}")
+    # Where the weed IoU is lost, without blur: thin structures and boundaries a pixel off (a camera pixel's
+    # label is its majority class, so a blade's edge falls within a pixel either way).
+    weed = sum(
+        (
+            thin_class_counts(cache.full(i, 1.0).argmax(axis=0), labels, 2)
+            for i, (_, labels) in enumerate(frames)
+        ),
+        start=ThinClassCounts(0, 0, 0, 0, 0, 0, 0, 0),
+    )
+    wide = weed.truth - weed.thin
+    print(
+        f"weed without blur: {weed.thin / weed.truth:.0%} of the weed pixels lie in structures under 3 px wide "
+        f"(found {weed.thin_found / weed.thin:.3f} of them, {weed.wide_found / max(wide, 1):.3f} of the wider); "
+        f"{weed.false_calls_next_to_truth / max(weed.false_calls, 1):.0%} of the false weed calls touch a weed "
+        f"pixel; IoU {weed.iou:.3f} strict, {weed.iou_within_1px:.3f} with a 1-px tolerance"
+    )
+    report["weed_anatomy_sharp"] = {**asdict(weed), "iou": weed.iou, "iou_within_1px": weed.iou_within_1px}
     report.update(
         blur_table=[{k: v for k, v in r.items() if k != "frames_cl_after"} for r in rows],
         ece_before=ece_before,

@@ -101,3 +101,23 @@ def test_confusion_matrix_hand_computed():
     predicted = np.array([0, 2, 2, 1, 1])
     expected = np.array([[1, 0, 0], [0, 1, 1], [0, 1, 1]])
     assert (confusion_matrix(predicted, truth) == expected).all()
+
+
+def test_thin_class_counts_split_thin_from_wide_and_tolerate_one_pixel():
+    from ground_tools.metrics import thin_class_counts
+
+    truth = np.zeros((10, 10), dtype=np.uint8)
+    truth[0:5, 1] = 2  # a 1-px blade: thin
+    truth[5:9, 5:9] = 2  # a 4 x 4 leaf: wide
+    predicted = np.zeros_like(truth)
+    predicted[0:5, 2] = 2  # the blade, one pixel to the side
+    predicted[5:9, 5:9] = 2
+    predicted[0, 9] = 2  # a call far from any weed
+    counts = thin_class_counts(predicted, truth, 2)
+    assert (counts.truth, counts.thin, counts.thin_found, counts.wide_found) == (21, 5, 0, 16)
+    assert (counts.false_calls, counts.false_calls_next_to_truth) == (6, 5)
+    assert (counts.found_within_1px, counts.false_calls_beyond_1px) == (21, 1)
+    assert counts.iou == pytest.approx(16 / 27)
+    assert counts.iou_within_1px == pytest.approx(21 / 22)
+    both = counts + counts
+    assert both.truth == 42 and both.iou == pytest.approx(counts.iou)
