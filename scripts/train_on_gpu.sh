@@ -14,8 +14,8 @@
 # The recipe is the CPU one (weighted cross-entropy, weed x3; 30 % blurred and 30 % weed-centred crops; an EMA of
 # the weights) with batch 32 in bf16 and fields drawn in memory (no rasterio there). TRAIN_MINUTES bounds the
 # training (default 5.5: the device time of a session is 15 minutes, a machine's start 1-2 of them); the
-# schedule spans EPOCHS x 200 steps. A dry run on this machine's CPU checks the script before device time is
-# spent:  DEVICE=cpu PYTHON=.venv/bin/python EPOCHS=1 STEPS=2 BATCH=2 SEEDS=1000-1001 SIZE=4x4 \
+# schedule spans EPOCHS x STEPS (12 x 500) steps. A dry run on this machine's CPU checks the script before
+# device time is spent:  DEVICE=cpu PYTHON=.venv/bin/python EPOCHS=1 STEPS=2 BATCH=2 SEEDS=1000-1001 SIZE=4x4 \
 #             OUT=/tmp/gpu-dry bash scripts/train_on_gpu.sh train
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -46,7 +46,7 @@ train() {
     nvidia-smi --query-gpu=name,memory.total --format=csv,noheader > "$OUT/gpu.txt" 2>&1 || true
     "$PYTHON" -m overfomo train --synthetic "${SEEDS:-1000-1063}" --synthetic-size "${SIZE:-20x30}" \
         --val-synthetic 1900-1901 --device "${DEVICE:-cuda}" --workers "${WORKERS:-14}" --precision bf16 \
-        --batch-size "${BATCH:-32}" --epochs "${EPOCHS:-30}" --steps-per-epoch "${STEPS:-200}" \
+        --batch-size "${BATCH:-32}" --epochs "${EPOCHS:-12}" --steps-per-epoch "${STEPS:-500}" \
         --lr "${LR:-5e-4}" --lr-schedule cosine --class-weights 1,1,3 --blur-probability 0.3 --weed-focus 0.3 \
         --ema "${EMA:-0.998}" --seed 1008 --init-from companion/models/default.pt \
         --max-minutes "${TRAIN_MINUTES:-5.5}" --out "$run" --no-progress 2>&1 | tee "$OUT/train.log" \

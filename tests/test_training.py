@@ -395,25 +395,24 @@ def test_ema_keeps_the_average_in_best_pt_and_resumes(toy_fields, tmp_path):
 
 
 def test_worker_processes_cut_the_same_batches_as_this_process(toy_fields):
-    from ground_tools.training.train import EpochBatches, epoch_batches, make_region
+    from ground_tools.training.train import RunBatches, batch_stream, make_region
 
     rasters = load_sources([toy_fields])
-    batches = EpochBatches(
+    batches = RunBatches(
         regions=[make_region(r, (0, r.labels.shape[0])) for r in rasters],
         seed=3,
-        epoch=2,
-        steps=4,
+        steps_per_epoch=3,
         batch_size=2,
         augment=AugmentConfig(crop_px=32),
     )
-    here = list(epoch_batches(batches, 0, pin_memory=False))
-    there = list(epoch_batches(batches, 2, pin_memory=False))
+    here = list(batch_stream(batches, range(2, 6), 0))
+    there = list(batch_stream(batches, range(2, 6), 2))
     assert len(here) == len(there) == 4
     for (image_a, labels_a), (image_b, labels_b) in zip(here, there, strict=True):
         assert np.array_equal(image_a, image_b) and np.array_equal(labels_a, labels_b)
     assert not np.array_equal(here[0][0], here[1][0])  # each batch its own stream
-    with pytest.raises(IndexError):
-        batches[4]
+    resumed = batches[3]  # run step 3 = epoch 1, step 0, whatever came before it
+    assert np.array_equal(resumed[0], here[1][0])
 
 
 def test_training_on_synthetic_fields_drawn_in_memory_stops_at_max_minutes(tmp_path):

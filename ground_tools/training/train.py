@@ -219,25 +219,23 @@ def sample_batch(
 
 
 @dataclass(frozen=True)
-class EpochBatches:
-    """The training batches of one epoch, as a sequence: batch i is drawn from its own random stream
-    (seed, epoch, i), so that worker processes, a resumed run and a run in this process all draw the same
-    crops. A map-style dataset for torch's DataLoader (which cuts them in `workers` processes)."""
+class RunBatches:
+    """The training batches of a run, indexed by the run's step: step k (epoch k // steps_per_epoch) is drawn
+    from its own random stream (seed, epoch, step within the epoch), so that worker processes, a resumed run
+    and a run in this process all draw the same crops. A map-style dataset for torch's DataLoader (which cuts
+    them in `workers` processes)."""
 
     regions: list[TrainRegion]
     seed: int
-    epoch: int
-    steps: int
+    steps_per_epoch: int
     batch_size: int
     augment: AugmentConfig
 
-    def __len__(self) -> int:
-        return self.steps
-
-    def __getitem__(self, step: int) -> tuple[np.ndarray, np.ndarray]:
-        if not 0 <= step < self.steps:
-            raise IndexError(step)
-        rng = np.random.default_rng([self.seed, self.epoch, step])
+    def __getitem__(self, run_step: int) -> tuple[np.ndarray, np.ndarray]:
+        if run_step < 0:
+            raise IndexError(run_step)
+        epoch, step = divmod(run_step, self.steps_per_epoch)
+        rng = np.random.default_rng([self.seed, epoch, step])
         return sample_batch(self.regions, rng, self.batch_size, self.augment)
 
 
@@ -254,22 +252,22 @@ def _quiet_worker(_worker_id: int) -> None:
     torch.set_num_threads(1)
 
 
-def epoch_batches(batches: EpochBatches, workers: int, *, pin_memory: bool):
-    """The epoch's batches in order: cut here (workers 0) or by `workers` processes ahead of the training."""
+def batch_stream(batches: RunBatches, steps: range, workers: int):
+    """The batches of these run steps in order: cut here (workers 0) or by `workers` processes ahead of the
+    training (started once for the run, not once an epoch)."""
     if workers == 0:
-        return (batches[step] for step in range(len(batches)))
+        return (batches[step] for step in steps)
     from torch.utils.data import DataLoader
 
     return iter(
         DataLoader(
             batches,
             batch_size=None,
-            shuffle=False,
+            sampler=steps,
             num_workers=workers,
             collate_fn=_as_is,
             worker_init_fn=_quiet_worker,
             prefetch_factor=4,
-            pin_memory=pin_memory,
         )
     )
 
@@ -485,20 +483,24 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
         config.epochs if config.stop_after_epoch is None else min(config.epochs, config.stop_after_epoch)
     )
     run_started = time.monotonic()
+    batches = RunBatches(
+        regions=split.train,
+        seed=config.seed,
+        steps_per_epoch=config.steps_per_epoch,
+        batch_size=config.batch_size,
+        augment=config.augment,
+    )
+    stream = batch_stream(
+        batches,
+        range(start_epoch * config.steps_per_epoch, last_epoch * config.steps_per_epoch),
+        config.workers,
+    )
     for epoch in range(start_epoch, last_epoch):
-        batches = EpochBatches(
-            regions=split.train,
-            seed=config.seed,
-            epoch=epoch,
-            steps=config.steps_per_epoch,
-            batch_size=config.batch_size,
-            augment=config.augment,
-        )
         started, losses = time.monotonic(), []
         task = f"epoch {epoch + 1}/{config.epochs}"
         progress(task, 0, config.steps_per_epoch)
-        stream = epoch_batches(batches, config.workers, pin_memory=device == "cuda")
-        for step, (images, labels) in enumerate(stream):
+        for step in range(config.steps_per_epoch):
+            images, labels = next(stream)
             lr = learning_rate_at(config, epoch * config.steps_per_epoch + step, total_steps)
             for group in optimizer.param_groups:
                 group["lr"] = lr
