@@ -73,9 +73,23 @@ def camera_view(
     image: np.ndarray, labels: np.ndarray, *, raster_gsd_m: float, camera_gsd_m: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """An orthomosaic and its labels reduced to the camera's GSD (unchanged when already as coarse)."""
+    reduced, resolved, _ = camera_view_with_fractions(
+        image, labels, raster_gsd_m=raster_gsd_m, camera_gsd_m=camera_gsd_m
+    )
+    return reduced, resolved
+
+
+def camera_view_with_fractions(
+    image: np.ndarray, labels: np.ndarray, *, raster_gsd_m: float, camera_gsd_m: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """`camera_view`, and beside its labels the class area fractions they were resolved from, as H x W x
+    classes uint8 (fraction x 255; what soft training targets are made of). None where nothing was reduced:
+    then each pixel is wholly its label's class."""
     if image.shape[:2] != labels.shape[:2]:
         raise ValueError(f"image {image.shape[:2]} and labels {labels.shape[:2]} are not one grid")
     if raster_gsd_m >= camera_gsd_m:
-        return image, labels
+        return image, labels, None
     factor = raster_gsd_m / camera_gsd_m
-    return reduce_image(image, factor), resolve_labels(labels, factor)
+    fractions = label_fractions(labels, factor)
+    resolved = np.argmax(fractions, axis=-1).astype(np.uint8)  # resolve_labels' rule, on the same fractions
+    return reduce_image(image, factor), resolved, np.round(fractions * 255).astype(np.uint8)

@@ -46,3 +46,20 @@ def test_bad_factor_and_mismatched_grids_are_programming_errors():
         camera_view(
             np.zeros((4, 4, 3), np.uint8), np.zeros((5, 4), np.uint8), raster_gsd_m=0.01, camera_gsd_m=0.02
         )
+
+
+def test_camera_view_with_fractions_gives_the_shares_the_labels_were_resolved_from():
+    from mission.resample import camera_view_with_fractions
+
+    rng = np.random.default_rng(1)
+    image = rng.integers(0, 255, (139, 278, 3), dtype=np.uint8)
+    labels = rng.integers(0, 3, (139, 278), dtype=np.uint8)
+    reduced, resolved, fractions = camera_view_with_fractions(
+        image, labels, raster_gsd_m=0.01, camera_gsd_m=0.0139
+    )
+    assert np.array_equal(resolved, camera_view(image, labels, raster_gsd_m=0.01, camera_gsd_m=0.0139)[1])
+    assert fractions.shape == (100, 200, 3) and fractions.dtype == np.uint8
+    assert np.abs(fractions.sum(-1).astype(int) - 255).max() <= 2
+    expected = np.round(label_fractions(labels, 0.01 / 0.0139) * 255)
+    assert np.array_equal(fractions, expected.astype(np.uint8))
+    assert camera_view_with_fractions(image, labels, raster_gsd_m=0.0139, camera_gsd_m=0.0139)[2] is None

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -486,3 +487,49 @@ def test_cuda_without_a_gpu_is_a_one_line_error(tmp_path, capsys):
     assert code == 2
     assert "torch sees no CUDA GPU" in capsys.readouterr().err
     assert not (tmp_path / "run").exists()
+
+
+def test_soft_targets_are_warped_with_the_crop_and_match_hard_labels_when_whole():
+    from ground_tools.training.train import to_target_tensor
+
+    rng = np.random.default_rng(4)
+    image, labels = _toy_raster(rng, 200, 200)
+    one_hot = (np.arange(3, dtype=np.uint8) == labels[..., None]).astype(np.uint8) * 255
+    config = AugmentConfig(crop_px=64, blur_probability=0.0)
+    hard = sample_crop(image, labels, np.random.default_rng(9), config)
+    soft = sample_crop(image, one_hot, np.random.default_rng(9), config)
+    assert np.array_equal(hard[0], soft[0])  # the same crop of the image
+    assert soft[1].shape == (64, 64, 3) and np.abs(soft[1].sum(-1).astype(int) - 255).max() <= 3
+    assert np.mean(soft[1].argmax(-1) == hard[1]) > 0.95  # they differ only along edges
+    # a whole-pixel target is the hard label: the same loss, with the class weights too
+    loss = training_loss(TrainConfig(out=Path("unused"), synthetic=(1000,), class_weights=(1.0, 1.0, 3.0)))
+    logits = torch.randn(2, 3, 8, 8)
+    classes = np.random.default_rng(0).integers(0, 3, (2, 8, 8)).astype(np.uint8)
+    whole = (np.arange(3, dtype=np.uint8) == classes[..., None]).astype(np.uint8) * 255
+    assert float(loss(logits, to_target_tensor(whole))) == pytest.approx(
+        float(loss(logits, to_target_tensor(classes))), rel=1e-5
+    )
+
+
+def test_training_on_soft_labels_of_reduced_fields(tmp_path):
+    out = tmp_path / "soft"
+    train(
+        TrainConfig(
+            out=out,
+            synthetic=(1000,),
+            val_synthetic=(1900,),
+            synthetic_size_m=(3.0, 3.0),
+            soft_labels=True,
+            architecture="unet-tiny",
+            epochs=1,
+            steps_per_epoch=2,
+            batch_size=2,
+            augment=AugmentConfig(crop_px=64),
+            precision="fp32",
+            val_tiles=2,
+            device="cpu",
+        )
+    )
+    history = json.loads((out / "history.jsonl").read_text())
+    assert math.isfinite(history["loss"]) and 0 <= history["iou_weed"] <= 1
+    assert json.loads((out / "model.json").read_text())["training"]["soft_labels"] is True

@@ -48,7 +48,9 @@ def warp_crop(
     scale: float,
     crop_px: int,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Sample a crop_px square centred on center_xy, rotated by angle_deg and resized by scale."""
+    """Sample a crop_px square centred on center_xy, rotated by angle_deg and resized by scale. `labels` is
+    H x W class indices (nearest neighbour) or H x W x C class fractions (interpolated linearly: a pixel
+    between two others gets the share of each class between theirs)."""
     import cv2
 
     matrix = cv2.getRotationMatrix2D(center_xy, angle_deg, scale)
@@ -57,9 +59,8 @@ def warp_crop(
     size = (crop_px, crop_px)
     # bicubic, as the camera emulator renders a frame (sitl_bridge.camera.render_frame)
     crop = cv2.warpAffine(image, matrix, size, flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT_101)
-    crop_labels = cv2.warpAffine(
-        labels, matrix, size, flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_REFLECT_101
-    )
+    label_flags = cv2.INTER_LINEAR if labels.ndim == 3 else cv2.INTER_NEAREST
+    crop_labels = cv2.warpAffine(labels, matrix, size, flags=label_flags, borderMode=cv2.BORDER_REFLECT_101)
     return crop, crop_labels
 
 
@@ -90,8 +91,9 @@ def sample_crop(
     focus_points: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """One augmented training sample from a raster (reflected at its edges); focus_points (N x 2 row, col)
-    are candidate centres for the weed-focused share of the crops."""
-    height, width = labels.shape
+    are candidate centres for the weed-focused share of the crops. `labels` is the H x W class map, or the
+    H x W x C class fractions (uint8, x 255) for soft targets: the crop's target comes the same way."""
+    height, width = labels.shape[:2]
     scale = math.exp(rng.uniform(math.log(config.scale_range[0]), math.log(config.scale_range[1])))
     angle = rng.uniform(0.0, 360.0) if config.rotate else 0.0
     radius = crop_window_radius(config.crop_px, scale, config.rotate)

@@ -27,7 +27,7 @@ import numpy as np
 
 from mission.camera import CameraModel
 from mission.errors import UserError
-from mission.resample import camera_view
+from mission.resample import camera_view_with_fractions
 
 logger = logging.getLogger(__name__)
 
@@ -42,6 +42,9 @@ class LabelledRaster:
     name: str  # the raster's own name, e.g. the tile's frame
     image: np.ndarray  # H x W x 3 uint8 RGB
     labels: np.ndarray  # H x W uint8: 0 background, 1 crop, 2 weed
+    # H x W x 3 uint8: each class's share of the pixel's footprint x 255, where the raster was reduced to the
+    # camera's GSD (the labels are their largest); None where each pixel is wholly its label's class.
+    fractions: np.ndarray | None = None
 
 
 def colour_labels_to_classes(rgb: np.ndarray) -> np.ndarray:
@@ -164,8 +167,12 @@ def synthetic_camera_raster(
     from mission.synth import synthesize
 
     image, labels, _ = synthesize(seed, round(size_m[0] / gsd_m), round(size_m[1] / gsd_m), gsd_m)
-    image, labels = camera_view(image, labels, raster_gsd_m=gsd_m, camera_gsd_m=camera_gsd_m)
-    return LabelledRaster(field=f"synthetic-{seed}", name="orthomosaic", image=image, labels=labels)
+    image, labels, fractions = camera_view_with_fractions(
+        image, labels, raster_gsd_m=gsd_m, camera_gsd_m=camera_gsd_m
+    )
+    return LabelledRaster(
+        field=f"synthetic-{seed}", name="orthomosaic", image=image, labels=labels, fractions=fractions
+    )
 
 
 def synthetic_camera_rasters(
@@ -197,9 +204,14 @@ def _load_field_folder(folder: Path, camera_gsd_m: float | None) -> list[Labelle
     image, labels = read_rgb_raster(image_path), read_label_file(label_path)
     _check_same_size(image, labels, image_path, label_path)
     gsd = raster_gsd_m(image_path) if camera_gsd_m is not None else None
+    fractions = None
     if gsd is not None:
-        image, labels = camera_view(image, labels, raster_gsd_m=gsd, camera_gsd_m=camera_gsd_m)
-    return [LabelledRaster(field=folder.name, name="orthomosaic", image=image, labels=labels)]
+        image, labels, fractions = camera_view_with_fractions(
+            image, labels, raster_gsd_m=gsd, camera_gsd_m=camera_gsd_m
+        )
+    return [
+        LabelledRaster(field=folder.name, name="orthomosaic", image=image, labels=labels, fractions=fractions)
+    ]
 
 
 def _load_weedmap_orthomosaic(folder: Path, camera_gsd_m: float | None) -> list[LabelledRaster]:

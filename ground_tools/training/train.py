@@ -60,6 +60,10 @@ class TrainConfig:
     # Cross-entropy weight per class (background, crop, weed); None: unweighted. A weed weight > 1 counters
     # the under-calling of the rare weed class that unweighted fine-tunes showed (docs/model.md, A/B runs).
     class_weights: tuple[float, float, float] | None = None
+    # Soft targets: each camera pixel's class area fractions (what it shows: 40 % weed, 60 % soil) rather than
+    # its majority class, warped with the crop linearly rather than by nearest neighbour. Validation and
+    # every score stay on the majority labels.
+    soft_labels: bool = False
     # Exponential moving average of the weights (and BatchNorm statistics), decay per step; None: off. With
     # it, validation scores both and best.pt / the export hold the average: against the +-0.05 swings of
     # weed IoU between epochs of small-batch CPU runs (docs/model.md).
@@ -126,6 +130,7 @@ class TrainRegion:
     image: np.ndarray
     labels: np.ndarray
     focus_points: np.ndarray  # weed pixels (row, col), subsampled
+    soft_targets: np.ndarray | None = None  # H x W x 3 uint8 class fractions (x 255) when training on them
 
     @property
     def weight(self) -> float:
@@ -133,13 +138,24 @@ class TrainRegion:
 
 
 def make_region(
-    raster: LabelledRaster, row_range: tuple[int, int], *, max_points: int = 20000
+    raster: LabelledRaster, row_range: tuple[int, int], *, max_points: int = 20000, soft: bool = False
 ) -> TrainRegion:
-    image, labels = raster.image[row_range[0] : row_range[1]], raster.labels[row_range[0] : row_range[1]]
+    rows = slice(*row_range)
+    image, labels = raster.image[rows], raster.labels[rows]
     points = np.argwhere(labels == 2)
     if len(points) > max_points:
         points = points[np.linspace(0, len(points) - 1, max_points).astype(int)]
-    return TrainRegion(field=raster.field, image=image, labels=labels, focus_points=points)
+    soft_targets = None
+    if soft:  # a raster that was not reduced has whole pixels: its fractions are its labels, one-hot
+        fractions = raster.fractions
+        if fractions is None:
+            fractions = (np.arange(NUM_CLASSES, dtype=np.uint8) == raster.labels[..., None]).astype(
+                np.uint8
+            ) * 255
+        soft_targets = fractions[rows]
+    return TrainRegion(
+        field=raster.field, image=image, labels=labels, focus_points=points, soft_targets=soft_targets
+    )
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -170,11 +186,12 @@ def split_rasters(
     tile_px: int,
     max_val_tiles: int,
     augment: AugmentConfig,
+    soft: bool = False,
 ) -> Split:
     train: list[TrainRegion] = []
     val: list[tuple[np.ndarray, np.ndarray]] = []
     if val_rasters:
-        train = [make_region(r, (0, r.labels.shape[0])) for r in rasters]
+        train = [make_region(r, (0, r.labels.shape[0]), soft=soft) for r in rasters]
         for r in val_rasters:
             val.extend(grid_tiles(r.image, r.labels, tile_px))
     else:
@@ -184,12 +201,12 @@ def split_rasters(
             strip = max(tile_px, int(round(height * val_fraction)))
             if height >= strip + tile_px:  # a field raster: hold out its last rows
                 split_row = height - strip
-                train.append(make_region(r, (0, split_row)))
+                train.append(make_region(r, (0, split_row), soft=soft))
                 val.extend(grid_tiles(r.image[split_row:], r.labels[split_row:], tile_px))
             elif index % every == every - 1:  # small tiles: hold out every k-th
                 val.extend(grid_tiles(r.image, r.labels, tile_px))
             else:
-                train.append(make_region(r, (0, height)))
+                train.append(make_region(r, (0, height), soft=soft))
     if not train:
         raise UserError("no training data left after holding out the validation part; add more data")
     if not val:
@@ -210,9 +227,8 @@ def sample_batch(
     images, labels = [], []
     for pick in picks:
         region = regions[pick]
-        image, label = sample_crop(
-            region.image, region.labels, rng, augment, focus_points=region.focus_points
-        )
+        targets = region.labels if region.soft_targets is None else region.soft_targets
+        image, label = sample_crop(region.image, targets, rng, augment, focus_points=region.focus_points)
         images.append(image)
         labels.append(label)
     return np.stack(images), np.stack(labels)
@@ -270,6 +286,18 @@ def batch_stream(batches: RunBatches, steps: range, workers: int):
             prefetch_factor=4,
         )
     )
+
+
+def to_target_tensor(targets: np.ndarray, device: str = "cpu"):
+    """N x H x W uint8 class indices to int64, or N x H x W x C uint8 class fractions (x 255) to N x C x H x W
+    float probabilities (normalised: the uint8 rounding leaves sums of 254-256)."""
+    import torch
+
+    y = torch.from_numpy(np.ascontiguousarray(targets)).to(device, non_blocking=True)
+    if y.ndim == 3:
+        return y.long()
+    y = y.permute(0, 3, 1, 2).float()
+    return y / y.sum(1, keepdim=True).clamp_min(1.0)
 
 
 def training_device(name: str) -> str:
@@ -386,17 +414,26 @@ def _score(metrics: dict) -> float:
 
 
 def training_loss(config: TrainConfig, device: str = "cpu"):
-    """The loss of `config` as a function of (N x C x H x W logits, N x H x W labels): cross-entropy, with the
-    class weights if any, plus Dice for "ce+dice"."""
+    """The loss of `config` as a function of (N x C x H x W logits, targets): cross-entropy, with the class
+    weights if any, plus Dice for "ce+dice". Targets are N x H x W class indices, or N x C x H x W class
+    probabilities (soft labels; Dice then scores the majority class)."""
     import segmentation_models_pytorch as smp
     import torch
 
     weight = None if config.class_weights is None else torch.tensor(config.class_weights, device=device)
     dice = smp.losses.DiceLoss(mode="multiclass") if config.loss == "ce+dice" else None
 
-    def loss_of(logits, labels):
-        loss = torch.nn.functional.cross_entropy(logits, labels, weight=weight)
-        return loss if dice is None else loss + dice(logits, labels)
+    def loss_of(logits, targets):
+        if targets.ndim == 4:  # weighted mean over the pixels, as torch weighs hard labels
+            class_weight = torch.ones(logits.shape[1], device=logits.device) if weight is None else weight
+            weighted = targets * class_weight.view(1, -1, 1, 1)
+            log_probs = torch.nn.functional.log_softmax(logits, dim=1)
+            loss = -(weighted * log_probs).sum() / weighted.sum()
+        else:
+            loss = torch.nn.functional.cross_entropy(logits, targets, weight=weight)
+        if dice is None:
+            return loss
+        return loss + dice(logits, targets.argmax(1) if targets.ndim == 4 else targets)
 
     return loss_of
 
@@ -431,6 +468,7 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
         tile_px=config.augment.crop_px,
         max_val_tiles=config.val_tiles,
         augment=config.augment,
+        soft=config.soft_labels,
     )
     fields = sorted({r.field for r in rasters})
     logger.info(
@@ -505,7 +543,7 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             for group in optimizer.param_groups:
                 group["lr"] = lr
             x = to_input_tensor(images, device)
-            y = torch.from_numpy(labels.astype(np.int64)).to(device, non_blocking=True)
+            y = to_target_tensor(labels, device)
             with torch.autocast(device, dtype=torch.bfloat16, enabled=config.precision == "bf16"):
                 logits = model(x)
             logits = logits.float()
@@ -632,6 +670,7 @@ def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "
         "lr_schedule": config.get("lr_schedule"),
         "loss": config.get("loss"),
         "class_weights": config.get("class_weights"),
+        "soft_labels": config.get("soft_labels"),
         "ema_decay": config.get("ema_decay"),
         "data": config.get("data"),
         "synthetic": config.get("synthetic"),

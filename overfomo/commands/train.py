@@ -159,6 +159,12 @@ def register(subparsers) -> None:
         help="keep an exponential moving average of the weights (decay per step, e.g. 0.995): validated "
         "beside the raw weights, and what best.pt and the export hold (default: off)",
     )
+    parser.add_argument(
+        "--soft-labels",
+        action="store_true",
+        help="train on each camera pixel's class area fractions (a pixel 40 %% weed, 60 %% soil) rather than "
+        "its majority class; validation stays on the majority labels",
+    )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
         "--exclude-field",
@@ -274,6 +280,7 @@ def run(args) -> int:
         loss=args.loss,
         class_weights=args.class_weights,
         ema_decay=args.ema,
+        soft_labels=args.soft_labels,
         seed=args.seed,
         exclude_fields=tuple(args.exclude_field),
         val_data=tuple(args.val_data),
