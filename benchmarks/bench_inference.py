@@ -9,13 +9,19 @@ OpenVINO int8 (the model's NAME.int8.xml) unfused and fused, int8 with pinned th
 in points, and the largest |cr| and |cl| differences.
 
     taskset -c 1 .venv/bin/python benchmarks/bench_inference.py [--model companion/models/default.onnx]
-        [--runs 20] [--frames 4] [--threads N]
+        [--runs 20] [--frames 4] [--threads N] [--parts]
+
+--parts adds where the time goes: OpenVINO's own per-layer counters for the fp32 graph (one static 480 x 640
+graph, the latency hint), summed over the encoder, each decoder block and the segmentation head, and by
+layer type.
 """
 
 from __future__ import annotations
 
 import argparse
+import collections
 import os
+import re
 import statistics
 import sys
 import time
@@ -126,6 +132,48 @@ def routes(
     return out, missing
 
 
+def time_by_part(model: Path, threads: int, runs: int = 5) -> tuple[float, dict, dict]:
+    """(ms a frame, ms by network part, ms by layer type) from OpenVINO's per-layer counters, fp32 graph."""
+    import openvino as ov
+
+    core = ov.Core()
+    network = core.read_model(str(model))
+    network.reshape([1, 3, *FRAME_HW])
+    properties = {"PERF_COUNT": "YES", "PERFORMANCE_HINT": "LATENCY", "INFERENCE_NUM_THREADS": threads}
+    properties["INFERENCE_PRECISION_HINT"] = "f32"
+    request = core.compile_model(network, "CPU", properties).create_infer_request()
+    batch = np.random.default_rng(0).random((1, 3, *FRAME_HW), dtype=np.float32)
+    for _ in range(2):
+        request.infer({0: batch})
+    started = time.perf_counter()
+    for _ in range(runs):
+        request.infer({0: batch})
+    frame_ms = 1000 * (time.perf_counter() - started) / runs
+    by_part, by_type = collections.Counter(), collections.Counter()
+    for layer in request.get_profiling_info():  # the last inference's counters
+        ms = layer.real_time.total_seconds() * 1000
+        block = re.search(r"decoder.*?blocks[./](\d+)", layer.node_name)
+        if block:
+            part = f"decoder block {block.group(1)}"
+        else:
+            part = next((p for p in ("encoder", "segmentation_head") if p in layer.node_name), "other")
+        by_part[part] += ms
+        by_type[layer.node_type] += ms
+    return frame_ms, dict(by_part), dict(by_type)
+
+
+def print_parts(model: Path, threads: int) -> None:
+    frame_ms, by_part, by_type = time_by_part(model, threads)
+    total = sum(by_part.values()) or 1.0
+    print(f"\nwhere the time goes (OpenVINO fp32, {threads} thread(s)): {frame_ms:.1f} ms a frame")
+    for part, ms in sorted(by_part.items(), key=lambda kv: -kv[1]):
+        print(f"  {part:24s} {ms:8.1f} ms {100 * ms / total:5.1f} %")
+    print(
+        "  by layer type: "
+        + ", ".join(f"{k} {v:.0f} ms" for k, v in sorted(by_type.items(), key=lambda kv: -kv[1])[:6])
+    )
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -144,6 +192,7 @@ def main() -> int:
         default=len(os.sched_getaffinity(0)),
         help="inference threads (default: the CPUs this process may run on)",
     )
+    parser.add_argument("--parts", action="store_true", help="also print the time by network part (OpenVINO)")
     args = parser.parse_args()
 
     cpu, isa = cpu_description()
@@ -197,6 +246,8 @@ def main() -> int:
             f"default path ({default.backend}): {timings['onnxruntime fp32'] / timings['default path']:.2f}x "
             "as fast as onnxruntime fp32 in this run"
         )
+    if args.parts:
+        print_parts(args.model, args.threads)
     return 0
 
 
