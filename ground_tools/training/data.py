@@ -34,6 +34,7 @@ logger = logging.getLogger(__name__)
 WEEDMAP_RGB_CHANNELS = ("R", "G", "B")
 CAMERA_GSD_M = CameraModel().gsd_m  # the survey camera's default GSD (1.39 cm at 10 m)
 ORTHOMOSAIC_GSD_M = 0.01  # what `overfomo field synth` writes and flights fly over
+SYNTHESIS_TIMEOUT_S = 120.0  # per field, when drawn in worker processes (about 5 s each)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -189,8 +190,10 @@ def synthetic_camera_rasters(
     from concurrent.futures import ProcessPoolExecutor
     from functools import partial
 
+    draw = partial(synthetic_camera_raster, size_m=size_m, gsd_m=gsd_m)
     with ProcessPoolExecutor(max_workers=min(workers, len(seeds))) as pool:
-        return list(pool.map(partial(synthetic_camera_raster, size_m=size_m, gsd_m=gsd_m), seeds))
+        # bounds a hung worker only: a field takes seconds
+        return list(pool.map(draw, seeds, timeout=SYNTHESIS_TIMEOUT_S * len(seeds)))
 
 
 def _load_field_folder(folder: Path, camera_gsd_m: float | None) -> list[LabelledRaster]:

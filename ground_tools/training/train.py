@@ -255,17 +255,11 @@ class RunBatches:
         return sample_batch(self.regions, rng, self.batch_size, self.augment)
 
 
+BATCH_TIMEOUT_S = 300.0  # a worker's batch takes well under a second; this only bounds a hung worker
+
+
 def _as_is(batch):
     return batch
-
-
-def _quiet_worker(_worker_id: int) -> None:
-    """One thread per crop-cutting worker: the workers are the parallelism."""
-    import cv2
-    import torch
-
-    cv2.setNumThreads(1)
-    torch.set_num_threads(1)
 
 
 def batch_stream(batches: RunBatches, steps: range, workers: int):
@@ -282,8 +276,10 @@ def batch_stream(batches: RunBatches, steps: range, workers: int):
             sampler=steps,
             num_workers=workers,
             collate_fn=_as_is,
-            worker_init_fn=_quiet_worker,
             prefetch_factor=4,
+            # The workers are forked: torch gives each one thread; OpenCV's thread pool must be left alone
+            # there (cv2.setNumThreads in a forked child hangs once the parent has used the pool).
+            timeout=BATCH_TIMEOUT_S,
         )
     )
 
