@@ -395,25 +395,50 @@ def test_ema_keeps_the_average_in_best_pt_and_resumes(toy_fields, tmp_path):
         TrainConfig(out=tmp_path / "x", epochs=1, ema_decay=1.0, **base)
 
 
-def test_worker_processes_cut_the_same_batches_as_this_process(toy_fields):
-    from ground_tools.training.train import RunBatches, batch_stream, make_region
+# Worker processes run in a child interpreter: torch's DataLoader leaves a SIGCHLD handler in the process that
+# used it, and the test process goes on to run other tests' subprocesses.
+WORKER_CHECK = """
+import sys
+import numpy as np
+from ground_tools.training.augment import AugmentConfig
+from ground_tools.training.data import load_sources, synthetic_camera_rasters
+from ground_tools.training.train import RunBatches, batch_stream, make_region
 
-    rasters = load_sources([toy_fields])
-    batches = RunBatches(
-        regions=[make_region(r, (0, r.labels.shape[0])) for r in rasters],
-        seed=3,
-        steps_per_epoch=3,
-        batch_size=2,
-        augment=AugmentConfig(crop_px=32),
+rasters = load_sources([sys.argv[1]])
+batches = RunBatches(
+    regions=[make_region(r, (0, r.labels.shape[0])) for r in rasters],
+    seed=3,
+    steps_per_epoch=3,
+    batch_size=2,
+    augment=AugmentConfig(crop_px=32),
+)
+here = list(batch_stream(batches, range(2, 6), 0))
+there = list(batch_stream(batches, range(2, 6), 2))
+assert len(here) == len(there) == 4
+for (image_a, labels_a), (image_b, labels_b) in zip(here, there, strict=True):
+    assert np.array_equal(image_a, image_b) and np.array_equal(labels_a, labels_b)
+assert not np.array_equal(here[0][0], here[1][0]), "each batch has its own stream"
+assert np.array_equal(batches[3][0], here[1][0]), "run step 3 is epoch 1, step 0, whatever came before it"
+pooled = synthetic_camera_rasters((1000, 1001), (2.0, 2.0), workers=2)
+alone = synthetic_camera_rasters((1000, 1001), (2.0, 2.0), workers=1)
+assert all(np.array_equal(a.image, b.image) and np.array_equal(a.labels, b.labels) for a, b in zip(pooled, alone))
+print("ok")
+"""
+
+
+def test_worker_processes_cut_the_same_batches_as_this_process(toy_fields):
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[1]
+    done = subprocess.run(
+        [sys.executable, "-c", WORKER_CHECK, str(toy_fields)],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        timeout=300,
     )
-    here = list(batch_stream(batches, range(2, 6), 0))
-    there = list(batch_stream(batches, range(2, 6), 2))
-    assert len(here) == len(there) == 4
-    for (image_a, labels_a), (image_b, labels_b) in zip(here, there, strict=True):
-        assert np.array_equal(image_a, image_b) and np.array_equal(labels_a, labels_b)
-    assert not np.array_equal(here[0][0], here[1][0])  # each batch its own stream
-    resumed = batches[3]  # run step 3 = epoch 1, step 0, whatever came before it
-    assert np.array_equal(resumed[0], here[1][0])
+    assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr[-2000:]
 
 
 def test_training_on_synthetic_fields_drawn_in_memory_stops_at_max_minutes(tmp_path):
@@ -432,7 +457,6 @@ def test_training_on_synthetic_fields_drawn_in_memory_stops_at_max_minutes(tmp_p
         augment=AugmentConfig(crop_px=64),
         precision="fp32",
         val_tiles=2,
-        workers=2,
         device="cpu",
     )
     train(TrainConfig(max_minutes=1e-6, **base))
