@@ -62,11 +62,21 @@ def label_fractions(labels: np.ndarray, factor: float, classes: int = NUM_LABEL_
     return out
 
 
+def majority_class(fractions: np.ndarray) -> np.ndarray:
+    """Per pixel, the class with the largest area fraction (ties to the lower class index), uint8."""
+    return np.argmax(fractions, axis=-1).astype(np.uint8)
+
+
+def fraction_bytes(fractions: np.ndarray) -> np.ndarray:
+    """Area fractions in [0, 1] stored as uint8 (fraction x 255), a quarter of the float32 bytes."""
+    return np.round(fractions * 255).astype(np.uint8)
+
+
 def resolve_labels(labels: np.ndarray, factor: float, classes: int = NUM_LABEL_CLASSES) -> np.ndarray:
     """The labels a camera pixel `1 / factor` times coarser can show: the class covering most of it."""
     if factor >= 1.0:
         return labels
-    return np.argmax(label_fractions(labels, factor, classes), axis=-1).astype(np.uint8)
+    return majority_class(label_fractions(labels, factor, classes))
 
 
 def camera_view(
@@ -91,5 +101,4 @@ def camera_view_with_fractions(
         return image, labels, None
     factor = raster_gsd_m / camera_gsd_m
     fractions = label_fractions(labels, factor)
-    resolved = np.argmax(fractions, axis=-1).astype(np.uint8)  # resolve_labels' rule, on the same fractions
-    return reduce_image(image, factor), resolved, np.round(fractions * 255).astype(np.uint8)
+    return reduce_image(image, factor), majority_class(fractions), fraction_bytes(fractions)

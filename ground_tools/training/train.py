@@ -30,6 +30,7 @@ from ground_tools.training.model import CLASS_NAMES, DEFAULT_ARCHITECTURE, NUM_C
 from mission.errors import UserError
 from mission.files import atomic_path
 from mission.progress import ProgressCallback, no_progress
+from mission.resample import fraction_bytes, label_fractions
 
 logger = logging.getLogger(__name__)
 
@@ -79,9 +80,8 @@ class TrainConfig:
     device: str = "auto"  # "auto" (CUDA where torch sees a GPU, else the CPU), "cpu" or "cuda"
     # Processes that cut the crops (0: this process) and draw the synthetic fields; a GPU needs several.
     workers: int = 0
-    max_minutes: float | None = (
-        None  # stop after the last epoch that ends within this (continue with --resume)
-    )
+    # Stop after the last epoch that ends within this many minutes (continue with --resume).
+    max_minutes: float | None = None
     resume: bool = False
     init_from: Path | None = None  # start from these weights (a state dict or a run checkpoint): fine-tuning
     stop_after_epoch: int | None = None  # end this invocation after that epoch (resume later)
@@ -91,6 +91,8 @@ class TrainConfig:
     def __post_init__(self) -> None:
         if not self.data and not self.synthetic:
             raise UserError("no training data: pass --data DIR (repeatable) and/or --synthetic SEEDS")
+        if self.exclude_fields and not self.data:
+            raise UserError("--exclude-field names fields of --data, and no --data was given")
         if self.device not in DEVICES:
             raise UserError(f"unknown --device {self.device!r}; choose {', '.join(DEVICES)}")
         if self.workers < 0:
@@ -149,9 +151,7 @@ def make_region(
     if soft:  # a raster that was not reduced has whole pixels: its fractions are its labels, one-hot
         fractions = raster.fractions
         if fractions is None:
-            fractions = (np.arange(NUM_CLASSES, dtype=np.uint8) == raster.labels[..., None]).astype(
-                np.uint8
-            ) * 255
+            fractions = fraction_bytes(label_fractions(raster.labels, 1.0, NUM_CLASSES))
         soft_targets = fractions[rows]
     return TrainRegion(
         field=raster.field, image=image, labels=labels, focus_points=points, soft_targets=soft_targets
@@ -452,8 +452,6 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
     torch.set_num_threads(config.threads)
     torch.manual_seed(config.seed)
     rasters = load_sources(list(config.data), exclude_fields=config.exclude_fields) if config.data else []
-    if config.exclude_fields and not config.data:
-        raise UserError("--exclude-field names fields of --data, and no --data was given")
     rasters += _synthetic(config, config.synthetic, "training")
     val_rasters = load_sources(list(config.val_data)) if config.val_data else []
     val_rasters = (val_rasters + _synthetic(config, config.val_synthetic, "validation")) or None

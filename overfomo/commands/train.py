@@ -55,6 +55,7 @@ def _class_weights(text: str) -> tuple[float, float, float]:
 
 def register(subparsers) -> None:
     from ground_tools.training.model import DEFAULT_ARCHITECTURE, architecture_names
+    from ground_tools.training.train import DEVICES
 
     parser = subparsers.add_parser(
         "train",
@@ -211,7 +212,7 @@ def register(subparsers) -> None:
     parser.add_argument("--threads", type=_positive_int, default=2, help="torch CPU threads (default 2)")
     parser.add_argument(
         "--device",
-        choices=("auto", "cpu", "cuda"),
+        choices=DEVICES,
         default="auto",
         help="where to train: auto (a CUDA GPU where torch sees one, else the CPU; default), cpu or cuda",
     )
