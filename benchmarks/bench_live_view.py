@@ -16,6 +16,12 @@ loads it) or `--model PATH.onnx` measures what a real flight pays.
 
     .venv/bin/python benchmarks/bench_live_view.py [--size 12x16] [--seed 15] [--rounds 6] [--pages 1]
         [--model default|PATH.onnx]
+
+`--stalled-page` measures instead what a page that connects and never reads costs the publisher: the time
+of each publish and the event loop's lag while 400 large updates go out, beside a page that reads them all
+(tests/test_live_view.py checks the behaviour; these wall times are the host's, so they are measured here).
+
+    .venv/bin/python benchmarks/bench_live_view.py --stalled-page [--updates 400]
 """
 
 from __future__ import annotations
@@ -44,6 +50,8 @@ import aiohttp  # noqa: E402
 from benchmarks._sitl import free_port, lockstep_bridge  # noqa: E402
 from companion.app import FlyConfig, fly  # noqa: E402
 from companion.flight_log import FlightLogWriter, read_flight_log  # noqa: E402
+from companion.live_feed import LiveFeed  # noqa: E402
+from companion.live_server import LiveViewServer  # noqa: E402
 from companion.live_view import LiveLogWriter, LiveView, LiveViewConfig  # noqa: E402
 from companion.perception import load_segmenter  # noqa: E402
 from ground_tools.training.export import write_excess_green_model  # noqa: E402
@@ -279,6 +287,41 @@ def cpu_name() -> str:
     return f"{os.cpu_count()} cores"
 
 
+async def stalled_page(updates: int) -> tuple[list[float], list[float]]:
+    """(each publish's seconds, the loop's lag after each) with one page that never reads and one that
+    reads every update."""
+    feed = LiveFeed()
+    port = free_port(socket.SOCK_STREAM)
+    server = LiveViewServer(feed, LiveViewConfig(host="127.0.0.1", port=port))
+    await server.start()
+    stalled = socket.socket()
+    stalled.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    stalled.connect(("127.0.0.1", port))
+    stalled.sendall(b"GET /updates HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")  # and never reads
+    publish_s, lag_s = [], []
+
+    async def read_all(reader) -> None:
+        while await reader.content.readline():
+            pass
+
+    try:
+        async with aiohttp.ClientSession() as session, session.get(f"{server.url}updates") as reader:
+            await reader.content.readline()  # the snapshot is on its way: the reader is connected
+            reading = asyncio.create_task(read_all(reader))
+            for seq in range(updates):
+                started = time.perf_counter()
+                feed.event({"t": float(seq), "kind": "note", "message": "x" * 20_000})
+                publish_s.append(time.perf_counter() - started)
+                slept = time.perf_counter()
+                await asyncio.sleep(0.002)
+                lag_s.append(time.perf_counter() - slept - 0.002)
+            reading.cancel()
+    finally:
+        stalled.close()
+        await asyncio.wait_for(server.stop(), 30)
+    return publish_s, lag_s
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -294,7 +337,24 @@ def main() -> int:
         help="the segmentation model flown: 'default' for the shipped one, or a model file "
         "(default: the excess-green stand-in, whose inference is nearly free)",
     )
+    parser.add_argument(
+        "--stalled-page",
+        action="store_true",
+        help="measure a publish's time and the loop's lag beside a page that never reads, and nothing else",
+    )
+    parser.add_argument("--updates", type=int, default=400, help="updates published with --stalled-page")
     args = parser.parse_args()
+    if args.stalled_page:
+        if args.updates < 10:
+            parser.error("--updates must be at least 10")
+        publish_s, lag_s = asyncio.run(stalled_page(args.updates))
+        print(f"bench_live_view --stalled-page: {args.updates} updates of 20 kB; {cpu_name()}")
+        for name, values in (("publish", publish_s), ("loop lag", lag_s)):
+            ms = np.array(values) * 1000.0
+            print(
+                f"  {name:9} p50 {np.percentile(ms, 50):7.3f} ms  p99 {np.percentile(ms, 99):7.3f} ms  max {ms.max():7.3f} ms"
+            )
+        return 0
     if args.rounds < 1 or args.pages < 1:
         parser.error("--rounds and --pages must be at least 1")
     try:

@@ -26,6 +26,7 @@ from companion.adaptation import SpeedControl
 from companion.cameras import LatestFrame, open_camera
 from companion.control import MISSION_MODE, SpeedPlanner
 from companion.events import FlightEvents
+from companion.flight_log import check_log_folder
 from companion.fly_config import FlyConfig, default_log_dir, law_file_for_model
 from companion.law_file import LoadedLaw
 from companion.link import LinkConfig, LinkError, VehicleLink, check_connection_url
@@ -51,7 +52,9 @@ from companion.preflight import (
     mission_from_vehicle,
     plan_for_vehicle,
 )
-from companion.signing import SigningRouter, load_signing_key, mavutil_address
+from companion.signing import SigningRouter, mavutil_address
+from mission.errors import UserError
+from mission.signing_key import load_signing_key
 
 log = logging.getLogger(__name__)
 
@@ -94,6 +97,11 @@ async def fly(config: FlyConfig, *, segmenter: Segmenter | None = None, progress
         from companion.live_view import LiveView, parse_listen
 
         live_view = LiveView(parse_listen(config.live_view, token=config.live_view_token))
+    elif config.live_view_token is not None:
+        raise UserError("--live-view-token is the live view's: it needs --live-view HOST:PORT")
+    if config.log_dir is not None:
+        check_log_folder(config.log_dir)  # a log already there is never written over
+    camera = open_camera(config.camera, frame_rate_hz=config.frame_rate_hz)  # its URL checked; not opened
     if segmenter is None:
         from mission.camera import CameraModel
 
@@ -101,7 +109,6 @@ async def fly(config: FlyConfig, *, segmenter: Segmenter | None = None, progress
         segmenter = await asyncio.get_running_loop().run_in_executor(
             None, lambda: load_segmenter(config.model, config.backend, warm_up_hw=frame_hw)
         )
-    camera = open_camera(config.camera, frame_rate_hz=config.frame_rate_hz)
     await camera.open(config.camera_timeout_s)
     events = FlightEvents(progress=progress)
     # MAVSDK cannot sign: with a key it talks plain to the signing router, which signs toward the vehicle.

@@ -48,13 +48,22 @@ FRAME_KEYS = (
 )
 
 
+def check_log_folder(folder: str | Path) -> None:
+    """A UserError for a --log folder a flight cannot write: a file, or a folder that holds a flight log
+    (no flight is ever written over)."""
+    folder = Path(folder)
+    if folder.exists() and not folder.is_dir():
+        raise UserError(f"--log {folder} is a file, not a folder; choose another --log folder")
+    if (folder / FRAMES_FILE).exists() or (folder / METADATA_FILE).exists():
+        raise UserError(f"{folder} already holds a flight log; choose another --log folder")
+
+
 class FlightLogWriter:
     """Writes one flight's log. Refuses a folder that already holds a log, so no flight is overwritten."""
 
     def __init__(self, folder: str | Path, metadata: dict):
         self.folder = Path(folder)
-        if (self.folder / FRAMES_FILE).exists() or (self.folder / METADATA_FILE).exists():
-            raise UserError(f"{self.folder} already holds a flight log; choose another --log folder")
+        check_log_folder(self.folder)
         try:
             (self.folder / FRAMES_DIR).mkdir(parents=True, exist_ok=True)
         except OSError as exc:

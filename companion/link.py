@@ -61,10 +61,18 @@ CONNECTION_FORMS = (
 
 
 def check_connection_url(url: str) -> None:
-    """A LinkError for a URL MAVSDK would refuse by scheme (it also prints its own line to stderr then)."""
+    """A LinkError for a URL MAVSDK would refuse by its form (it also prints its own line to stderr then):
+    an unknown scheme, or a network one whose port is not a port number."""
     scheme, sep, rest = url.partition("://")
-    if not sep or scheme.lower() not in CONNECTION_SCHEMES or (not rest and scheme.lower() != "raw"):
+    scheme = scheme.lower()
+    if not sep or scheme not in CONNECTION_SCHEMES or (not rest and scheme != "raw"):
         raise LinkError(f"cannot open MAVLink connection {url!r}: unknown form (forms: {CONNECTION_FORMS})")
+    if scheme.startswith(("udp", "tcp")):
+        _, colon, port = rest.rpartition(":")
+        if not colon or not port.isdigit() or not 0 < int(port) < 65536:
+            raise LinkError(
+                f"cannot open MAVLink connection {url!r}: {port!r} is not a port (forms: {CONNECTION_FORMS})"
+            )
 
 
 class VehicleLink:
@@ -130,6 +138,7 @@ class VehicleLink:
         }
         telemetry, mission = self._plugins["telemetry"], self._plugins["mission"]
         self._watch(self._watch_connection(), "connection")
+        self._watch(self._watch_direct("SYSTEM_TIME", self.state.on_system_time), "system-time")
         self._watch(self._watch_positions(), "positions")
         self._watch(self._watch_direct("MISSION_ITEM_REACHED", self.state.on_item_reached), "item-reached")
         self._watch(self._watch_direct("MISSION_CURRENT", self.state.on_mission_current), "mission-current")
@@ -242,6 +251,7 @@ class VehicleLink:
                         f"{sample.t:.1f} s: the autopilot restarted",
                     )
                 self.positions.add(sample)
+                self.state.on_clock(sample.t)
                 self.clock.observe(sample.t, received)
                 self.state.touch()
         finally:
@@ -268,9 +278,8 @@ class VehicleLink:
 
     @property
     def vehicle_time(self) -> float | None:
-        """The vehicle's time since boot as last reported (None before the first position)."""
-        latest = self.positions.latest
-        return None if latest is None else latest.t
+        """The vehicle's time since boot as last reported (None before the first report)."""
+        return self.state.clock_s
 
     async def wait_until(self, predicate: Callable[[VehicleState], bool], timeout_s: float) -> bool:
         """Wait, bounded, until the state satisfies predicate; False on timeout."""

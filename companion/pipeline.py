@@ -22,8 +22,11 @@ from companion.tasks import await_while
 log = logging.getLogger(__name__)
 
 
-GEOTAG_WAIT_S = 1.0  # for the telemetry of a frame's instant: a lockstep simulator sends it right after the
-# frame, a real vehicle within a position period; a frame interval covers a loaded host
+# How long a frame waits for the telemetry of its instant. A camera on the vehicle's clock (the simulator's
+# stream) sends it right after the frame, and a lockstep one lets no time pass until the ack: waiting long
+# there costs no flight time, and a loaded host that delivers the burst late must not change the flight. A
+# camera on this computer's clock waits at most a position period and a frame interval.
+GEOTAG_WAIT_S = {"vehicle": 5.0, "local": 1.0}
 HUNG_WALL_S = 60.0  # an inference this long in wall time is hung even where vehicle time cannot be seen
 
 
@@ -155,7 +158,7 @@ class FramePipeline:
         planner = control.planner
         t = self._capture_time(frame)
         waited = time.monotonic()
-        tag = await link.position_at(t, GEOTAG_WAIT_S) if t is not None else None
+        tag = await link.position_at(t, GEOTAG_WAIT_S[frame.clock]) if t is not None else None
         geotag_wait_ms = (time.monotonic() - waited) * 1000.0
         await control.settle()  # the vehicle's state as of the capture: mode, mission progress
         adapting = control.adapting

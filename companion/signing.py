@@ -10,21 +10,18 @@ puts this router between MAVSDK and the vehicle:
 Toward the vehicle every frame is signed again with the key, keeping its sender, sequence number and
 payload; from the vehicle only frames with a good signature (and a timestamp that moves on) come through.
 Unsigned or wrongly signed frames are counted and dropped. The key file is the bridge's format
-(sitl_bridge.links.load_signing_key, and MAVProxy's `signing setup`): 64 hex digits, or a passphrase whose
-SHA-256 is the key.
+(mission.signing_key, which both read, and MAVProxy's `signing setup`): 64 hex digits, or a passphrase
+whose SHA-256 is the key.
 """
 
 from __future__ import annotations
 
-import hashlib
 import logging
 import os
-import re
 import socket
 import threading
 import time
 from dataclasses import dataclass
-from pathlib import Path
 
 from mission.errors import UnreachableError, UserError
 
@@ -32,40 +29,6 @@ log = logging.getLogger(__name__)
 
 SIGNING_EPOCH = 1420070400  # 2015-01-01 00:00 UTC, the MAVLink signing timestamp origin
 COMPANION_LINK_ID = 1  # the signing link id of our frames (the vehicle tracks timestamps per link id)
-
-
-class SigningKeyError(UserError):
-    """A signing-key file that cannot be read or holds no usable key."""
-
-
-def parse_signing_key(data: bytes, source: str) -> bytes:
-    """The 32-byte key in a key file's bytes: 64 hex digits, or a passphrase (its SHA-256). A file of hex
-    digits only but not 64 of them is a mistyped or truncated key, not a passphrase: refused."""
-    text = data.strip()
-    if not text:
-        raise SigningKeyError(
-            f"{source}: the signing key file is empty (expected 64 hex digits or a passphrase)"
-        )
-    try:
-        decoded = text.decode("ascii")
-    except UnicodeDecodeError:
-        raise SigningKeyError(
-            f"{source}: the signing key file is not text (expected 64 hex digits or a passphrase)"
-        ) from None
-    if re.fullmatch(r"[0-9a-fA-F]+", decoded):
-        if len(decoded) != 64:
-            raise SigningKeyError(f"{source}: the signing key has {len(decoded)} hex digits, expected 64")
-        return bytes.fromhex(decoded)
-    return hashlib.sha256(text).digest()
-
-
-def load_signing_key(path: Path | str) -> bytes:
-    path = Path(path)
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise SigningKeyError(f"{path}: cannot read the signing key: {exc.strerror}") from None
-    return parse_signing_key(data, str(path))
 
 
 def mavutil_address(url: str) -> tuple[str, int | None]:

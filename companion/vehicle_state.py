@@ -25,6 +25,19 @@ def gnss_accuracy_m(gps_raw_int: dict) -> float | None:
     return h_acc / 1000.0 if h_acc > 0 else None
 
 
+# A report this far behind the vehicle's clock is a restart, not a late message (as companion.link reads
+# GLOBAL_POSITION_INT's time going back).
+CLOCK_RESTART_S = 5.0
+
+
+def reported_clock(current: float | None, reported: float) -> float | None:
+    """The vehicle's clock after a time-stamped report: it moves forward, ignores a report a little behind (a
+    message that was overtaken), and follows one far behind (the autopilot restarted)."""
+    if current is None or reported >= current or reported < current - CLOCK_RESTART_S:
+        return reported
+    return current
+
+
 @dataclass
 class VehicleState:
     connected: bool = False
@@ -42,6 +55,10 @@ class VehicleState:
     gnss_accuracy_m: float | None = None  # the latest GPS_RAW_INT.h_acc with a 3D fix; None: not stated
     system_status: int = mavlink.MAV_STATE_UNINIT  # the autopilot's HEARTBEAT.system_status
     battery_pct: float | None = None  # BATTERY_STATUS.battery_remaining; None: not reported
+    # The vehicle's time since boot (s) as last reported, by SYSTEM_TIME or GLOBAL_POSITION_INT: what the
+    # companion stamps its events with. A lockstep simulator sends SYSTEM_TIME first at each instant, so a
+    # change heard at an instant is always stamped with it.
+    clock_s: float | None = None
     status_texts: list[str] = field(default_factory=list)  # every STATUSTEXT, in order (guards read them)
     version: int = 0  # bumped on every update
     _waiters: list = field(default_factory=list, repr=False)
@@ -96,6 +113,12 @@ class VehicleState:
         if int(fields.get("autopilot", mavlink.MAV_AUTOPILOT_INVALID)) == mavlink.MAV_AUTOPILOT_INVALID:
             return
         self.system_status = int(fields.get("system_status", self.system_status))
+
+    def on_system_time(self, fields: dict) -> None:
+        self.on_clock(int(fields["time_boot_ms"]) / 1000.0)
+
+    def on_clock(self, t: float) -> None:
+        self.clock_s = reported_clock(self.clock_s, t)
 
     def on_battery_status(self, fields: dict) -> None:
         remaining = int(fields.get("battery_remaining", -1))

@@ -24,12 +24,13 @@ from pathlib import Path
 from mission.camera import CameraModel
 from mission.errors import UserError
 from mission.frame_stream import DEFAULT_CAMERA_URL, encode_frame
+from mission.signing_key import load_signing_key
 from sitl_bridge.camera import CameraEmulator, CameraPose, frame_blur_px, frame_gsd_m
 from sitl_bridge.camera_stream import CameraStreamServer
 from sitl_bridge.clock import DEFAULT_LOCKSTEP_SPEEDUP, ClockMode, SimClock
 from sitl_bridge.events import Text
 from sitl_bridge.faults import Fault
-from sitl_bridge.links import load_signing_key, parse_link_url
+from sitl_bridge.links import parse_link_url
 from sitl_bridge.params import ParamError, ParamStore
 from sitl_bridge.protocol import AutopilotProtocol, ProtocolConfig
 from sitl_bridge.px4_profile import DEFAULT_PROFILE, Px4Profile
@@ -147,7 +148,7 @@ class Bridge:
         self._error: BaseException | None = None
         self._took_off = False
         self._frame_seq = 0
-        self._texts: list[Text] = []  # lockstep: STATUSTEXTs for the next sync instant
+        self._held: list = []  # lockstep: what the vehicle reported, for the next sync instant
         self._next_frame_t = config.camera.frame_interval_s
 
     # -- addresses (valid once ready) ------------------------------------------------------------------
@@ -268,7 +269,7 @@ class Bridge:
                     self._announce(vehicle.take_events())
                     self._sync()
                 self._announce(vehicle.take_events())  # what the commands said meanwhile ("Armed", a mode)
-                self._sync_texts()
+                self._send_held()
             elif clock.paused:
                 if lockstep:  # the hold's end, too: clients see the state a command left before time runs
                     self._sync()
@@ -320,21 +321,29 @@ class Bridge:
         return False
 
     def _announce(self, events) -> None:
-        """Tell the clients what the vehicle reported. In lockstep its STATUSTEXTs wait for the next sync
-        instant's burst (`_sync`): a client then hears each with the pose of the instant that reports it."""
+        """Tell the clients what the vehicle reported. In lockstep it all waits for the next sync instant
+        (`_sync`): a client hears nothing between two instants, so it never sees a change (an item reached,
+        a new mode) while its clock still reads the instant before, whatever its threads' timing."""
         if self.clock.mode == ClockMode.LOCKSTEP:
-            self._texts += [event for event in events if isinstance(event, Text)]
-            events = [event for event in events if not isinstance(event, Text)]
-        if events:
+            self._held += events
+        elif events:
             self.protocol.announce(events)
 
     def _sync(self) -> None:
-        """A lockstep sync instant: the state burst (GLOBAL_POSITION_INT last), then the STATUSTEXTs held."""
-        self.protocol.send_state_now()
-        self._sync_texts()
+        """A lockstep sync instant: SYSTEM_TIME first (a client's clock reads this instant before it hears any
+        change), what the vehicle reported since the last instant, the state burst (GLOBAL_POSITION_INT last:
+        a client that has the position of the instant has everything before it), then the STATUSTEXTs."""
+        self.protocol.send_now("SYSTEM_TIME")
+        self._send_held(state_burst=True)
 
-    def _sync_texts(self) -> None:
-        texts, self._texts = self._texts, []
+    def _send_held(self, *, state_burst: bool = False) -> None:
+        held, self._held = self._held, []
+        changes = [event for event in held if not isinstance(event, Text)]
+        if changes:
+            self.protocol.announce(changes)
+        if state_burst:
+            self.protocol.send_state_now()
+        texts = [event for event in held if isinstance(event, Text)]
         if texts:
             self.protocol.announce(texts)
 

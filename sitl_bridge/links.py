@@ -9,10 +9,8 @@ unsigned or wrongly signed messages are counted and dropped.
 from __future__ import annotations
 
 import asyncio
-import hashlib
 import logging
 import time
-from pathlib import Path
 from typing import Protocol
 from urllib.parse import urlparse
 
@@ -30,24 +28,6 @@ class LinkOwner(Protocol):
     signing_key: bytes | None
 
     def handle(self, link: Link, msg) -> None: ...
-
-
-def load_signing_key(path: str | Path) -> bytes:
-    """A 32-byte key from a file: 64 hex digits, or any passphrase (its SHA-256, as MAVProxy derives it)."""
-    path = Path(path)
-    try:
-        text = path.read_bytes().strip()
-    except OSError as exc:
-        raise UserError(f"{path}: cannot read the signing key: {exc.strerror}") from None
-    if not text:
-        raise UserError(f"{path}: the signing key file is empty")
-    try:
-        decoded = bytes.fromhex(text.decode("ascii"))
-        if len(decoded) == 32:
-            return decoded
-    except (UnicodeDecodeError, ValueError):
-        pass
-    return hashlib.sha256(text).digest()
 
 
 def parse_link_url(url: str) -> tuple[str, str, int]:

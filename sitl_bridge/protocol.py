@@ -131,6 +131,10 @@ class AutopilotProtocol:
     def _link_for(self, partner) -> Link:
         return self._partner_links.get(partner, self.links[0])
 
+    def send_now(self, name: str) -> None:
+        """One telemetry message (a STATE_BURST name or SYSTEM_TIME) to every link, now."""
+        self.send_all(self.telemetry.build(name))
+
     def send_state_now(self) -> None:
         """A burst of the state a client decides on, after a lockstep frame, so that its view matches the frame:
         mode and armed state, landed state, mission progress, the battery, then the pose, GLOBAL_POSITION_INT last (a

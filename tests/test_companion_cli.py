@@ -131,3 +131,36 @@ def test_a_flight_warns_when_its_law_was_calibrated_for_another_speed(tmp_path, 
     assert inputs.law.law.nominal == 3.0 and "the model's law" in inputs.law.source
     assert "calibrated for 4 +/- 1 m/s, flown at 3 +/- 1 m/s" in caplog.text
     assert inputs.limits.nominal == 3.0 and len(inputs.mission.items) > 3
+
+
+def test_every_flag_is_checked_before_the_model_camera_or_link(tmp_path):
+    """Each bad value is a one-line error with exit 2 before anything loads or opens: the model's own line
+    ("model ... runs on ...") never comes, no camera or autopilot is waited for, and nothing is written."""
+    from companion.flight_log import METADATA_FILE
+
+    a_file = tmp_path / "a-file"
+    a_file.write_text("not a folder\n")
+    earlier = tmp_path / "earlier-flight"
+    earlier.mkdir()
+    (earlier / METADATA_FILE).write_text("{}\n")
+    cases = {
+        "camera scheme": (["--camera", "ftp://x"], "unknown scheme"),
+        "camera port": (["--camera", "tcp://nohostport"], "tcp://HOST:PORT"),
+        "connect port": (["--connect", "udpin://0.0.0.0:x"], "is not a port"),
+        "connect port range": (["--connect", "tcpout://10.0.0.2:70000"], "is not a port"),
+        "log is a file": (["--log", str(a_file)], "is a file, not a folder"),
+        "log holds a flight": (["--log", str(earlier)], "already holds a flight log"),
+        "token alone": (["--live-view-token", "t0ken"], "needs --live-view"),
+    }
+    for name, (flags, message) in cases.items():
+        done = subprocess.run(
+            [sys.executable, "-m", "overfomo", "fly", "--mission-from-vehicle", "--no-progress", *flags],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+        lines = done.stderr.strip().splitlines()
+        assert done.returncode == 2 and len(lines) == 1 and message in lines[0], (name, done.stderr)
+    assert a_file.read_text() == "not a folder\n" and sorted(p.name for p in earlier.iterdir()) == [
+        METADATA_FILE
+    ]

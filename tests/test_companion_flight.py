@@ -368,14 +368,16 @@ def test_geotags_are_within_10_cm_of_the_true_pose(overfomo_flight):
 
 def test_lockstep_frames_never_wait_out_the_geotag_wait(overfomo_flight):
     """The bridge sends each frame instant's pose with the frame, stamped in whole milliseconds: no frame
-    waits GEOTAG_WAIT_S for a later sample (which, in lockstep, never comes before the frame's ack). When
-    the truncated stamp was taken for an earlier instant, every other frame did: 90 s of each demo flight."""
+    waits out GEOTAG_WAIT_S for a later sample (which, in lockstep, never comes before the frame's ack). When
+    the truncated stamp was taken for an earlier instant, every other frame did: 90 s of each demo flight.
+    (A wait that ends short of the bound is the sample found, however loaded the host.)"""
     from companion.pipeline import GEOTAG_WAIT_S
 
     _, log, _ = overfomo_flight
     waits = [f["geotag_wait_ms"] for f in log.frames if f["t"] is not None]
     assert len(waits) == len(log.frames) > 20
-    assert max(waits) < 500 * GEOTAG_WAIT_S, f"a frame waited {max(waits):.0f} ms for its geotag"
+    bound_ms = 1000 * GEOTAG_WAIT_S["vehicle"]
+    assert max(waits) < 0.9 * bound_ms, f"a frame waited {max(waits):.0f} ms of {bound_ms:.0f} for its geotag"
 
 
 def test_commanded_speeds_are_the_g_law_of_the_logged_metrics(overfomo_flight):

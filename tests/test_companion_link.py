@@ -165,3 +165,11 @@ def test_connection_urls_mavsdk_takes_pass(url):
 def test_connection_urls_mavsdk_refuses_are_one_clear_error(url):
     with pytest.raises(LinkError, match="unknown form .*udpin://0.0.0.0:14540"):
         check_connection_url(url)
+
+
+@pytest.mark.parametrize(
+    "url", ["udpin://0.0.0.0:x", "udpin://0.0.0.0", "tcpout://10.0.0.2:70000", "udpout://h:0"]
+)
+def test_a_network_url_without_a_port_is_refused_before_anything_opens(url):
+    with pytest.raises(LinkError, match="is not a port"):
+        check_connection_url(url)

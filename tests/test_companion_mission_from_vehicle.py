@@ -95,6 +95,27 @@ def ground_speeds(lines: list[str]) -> list[float]:
     return [float(m.group(1)) for line in lines if (m := re.search(r"groundspeed\s*:\s*([-0-9.]+)", line))]
 
 
+def tlog_view(tlog: Path) -> tuple[list[str], list[tuple[str, float]]]:
+    """What MAVProxy received, from its telemetry log: the vehicle's modes in order (as MAVProxy names them,
+    through pymavlink) and each VFR_HUD's (mode, groundspeed). MAVProxy's "Mode X" lines come at most every
+    2 s of wall time (mavproxy_link.py), so a short mode on a fast host never gets one: the log has them all."""
+    from pymavlink import mavutil
+
+    log = mavutil.mavlink_connection(str(tlog))
+    modes: list[str] = []
+    speeds: list[tuple[str, float]] = []
+    while (msg := log.recv_match(type=["HEARTBEAT", "VFR_HUD"])) is not None:
+        if msg.get_type() == "HEARTBEAT" and msg.get_srcSystem() == 1:
+            if not modes or modes[-1] != log.flightmode:
+                modes.append(log.flightmode)
+        elif msg.get_type() == "VFR_HUD" and modes:
+            speeds.append((modes[-1], float(msg.groundspeed)))
+    return modes, speeds
+
+
+ASK_EVERY_SIM_S = 10  # a crew's `status VFR_HUD`, once every this many simulated seconds
+
+
 @pytest.fixture(scope="module")
 def gcs_flight(workdir, field_dir, model, waypoints):
     """MAVProxy uploads the survey, the companion flies it with --mission-from-vehicle, MAVProxy watches."""
@@ -105,6 +126,7 @@ def gcs_flight(workdir, field_dir, model, waypoints):
         proxy_dir.mkdir()
         mavproxy = MavProxy(sitl.gcs_port, proxy_dir)
         watching = threading.Event()
+        asked = []
         missions = sitl.bridge.protocol.missions
         try:
             mavproxy.wait_for(r"Detected vehicle 1:1", 60)
@@ -114,17 +136,26 @@ def gcs_flight(workdir, field_dir, model, waypoints):
             commits_before = len(missions.events)
             mission_on_vehicle = list(missions.mission)
 
-            def ask_speed() -> None:  # MAVProxy prints the latest VFR_HUD when asked, as a crew would
-                while not watching.wait(1.0):
-                    mavproxy.send("status VFR_HUD")
+            def ask_speed() -> None:  # on the flight's clock, not this host's: the count is the flight's
+                last = None
+                while not watching.wait(0.005):
+                    tick = int(sitl.bridge.vehicle.t // ASK_EVERY_SIM_S)
+                    if tick != last:
+                        last = tick
+                        mavproxy.send("status VFR_HUD")
+                        asked.append(tick)
 
-            threading.Thread(target=ask_speed, daemon=True).start()
+            asker = threading.Thread(target=ask_speed, daemon=True)
+            asker.start()
             config = sitl.fly_config(
                 mission_from_vehicle=True, model=model, log_dir=workdir / "flight", nominal=NOMINAL
             )
             result = asyncio.run(asyncio.wait_for(fly(config), 240))
             watching.set()
-            time.sleep(1.0)  # MAVProxy's last lines
+            asker.join(5)
+            deadline = time.monotonic() + 30  # every question answered (bounded: MAVProxy may be slow)
+            while len(ground_speeds(mavproxy.lines)) < len(asked) and time.monotonic() < deadline:
+                time.sleep(0.1)
             return {
                 "result": result,
                 "log": read_flight_log(workdir / "flight"),
@@ -133,10 +164,12 @@ def gcs_flight(workdir, field_dir, model, waypoints):
                 "mission_before": mission_on_vehicle,
                 "mission_after": list(missions.mission),
                 "mavproxy": list(mavproxy.lines),
+                "asked": len(asked),
+                "tlog": proxy_dir / "mav.tlog",
             }
         finally:
             watching.set()
-            mavproxy.close()
+            mavproxy.close()  # before the telemetry log is read: it is complete once MAVProxy has ended
             (proxy_dir / "output.txt").write_text("\n".join(mavproxy.lines) + "\n")  # a post-mortem
 
 
@@ -240,15 +273,16 @@ def test_the_companion_flies_the_vehicles_mission_and_uploads_nothing(gcs_flight
 def test_mavproxy_watches_mode_mission_progress_and_speed(gcs_flight):
     lines = gcs_flight["mavproxy"]
     text = "\n".join(lines)
-    modes = re.findall(r"^(?:\S+> )*Mode ([A-Z_.]+)", text, flags=re.M)
+    modes, tlog_speeds = tlog_view(gcs_flight["tlog"])
     assert "TAKEOFF" in modes and "MISSION" in modes and "RTL" in modes, modes
     assert modes.index("TAKEOFF") < modes.index("MISSION") < modes.index("RTL"), modes
     reached = [int(n) for n in re.findall(r"^(?:\S+> )*waypoint (\d+)", text, flags=re.M)]
     assert reached and reached[0] == 1, reached  # the companion moved the mission past the home row at once
     assert reached == sorted(reached) and max(reached) >= gcs_flight["sent"] - 2, reached  # on to the end
-    speeds = ground_speeds(lines)
-    assert len(speeds) >= 3, text[-2000:]
-    flying = [s for s in speeds if s > 0.5]
+    answers = ground_speeds(lines)  # a crew's questions, each answered
+    assert gcs_flight["asked"] >= 3 and len(answers) == gcs_flight["asked"], (gcs_flight["asked"], answers)
+    surveying = [speed for mode, speed in tlog_speeds if mode == "MISSION"]
+    flying = [s for s in surveying if s > 0.5]
     assert flying and max(flying) <= NOMINAL + 1.0 + 0.5  # the commanded speeds, as the vehicle flew them
 
 

@@ -20,8 +20,9 @@ from sitl_fixtures import Gcs, free_port, lockstep_sitl
 
 from companion.app import EXIT_OK, fly
 from companion.flight_log import read_flight_log
-from companion.signing import SigningKeyError, load_signing_key, mavutil_address, parse_signing_key
+from companion.signing import mavutil_address
 from mission.errors import UserError
+from mission.signing_key import SigningKeyError, load_signing_key, parse_signing_key
 
 NOMINAL = 3.0
 SPOOFED_SPEED = 0.7  # m/s: far below the law's floor, unmistakable if it ever took effect
@@ -30,26 +31,39 @@ SPOOFED_SPEED = 0.7  # m/s: far below the law's floor, unmistakable if it ever t
 # --- the key file: the bridge's format --------------------------------------------------------------------
 
 
-def test_the_key_file_format_is_the_bridges(tmp_path):
-    from sitl_bridge.links import load_signing_key as bridge_key
+def test_one_key_file_format_for_the_bridge_and_the_companion(tmp_path):
+    """Both ends read the key with mission.signing_key: a file the bridge takes gives the companion the same
+    key (before, each had a reader of its own, and spaced hex digits were a key to one and a passphrase to
+    the other)."""
+    import sitl_bridge.bridge
+    from companion import app
 
-    hex_key = tmp_path / "hex.key"
-    hex_key.write_text("00112233445566778899aabbccddeeff" * 2 + "\n")
-    passphrase = tmp_path / "words.key"
-    passphrase.write_text("correct horse battery staple\n")
-    for path in (hex_key, passphrase):
-        assert load_signing_key(path) == bridge_key(path)
-        assert len(load_signing_key(path)) == 32
-    assert load_signing_key(hex_key) == bytes.fromhex("00112233445566778899aabbccddeeff" * 2)
-    assert load_signing_key(passphrase) == hashlib.sha256(b"correct horse battery staple").digest()
+    assert sitl_bridge.bridge.load_signing_key is app.load_signing_key is load_signing_key
+    words = tmp_path / "words.key"
+    words.write_text("correct horse battery staple\n")
+    assert load_signing_key(words) == hashlib.sha256(b"correct horse battery staple").digest()
+    key = bytes.fromhex("00112233445566778899aabbccddeeff" * 2)
+    for spelling in (
+        "00112233445566778899aabbccddeeff" * 2 + "\n",
+        "0x" + "00112233445566778899AABBCCDDEEFF" * 2,
+        " ".join(f"{b:02x}" for b in key),
+        ":".join(f"{b:02x}" for b in key) + "\r\n",
+    ):
+        spelt = tmp_path / "hex.key"
+        spelt.write_text(spelling)
+        assert load_signing_key(spelt) == key, spelling
 
 
 @pytest.mark.parametrize(
     ("data", "message"),
     [
         (b"", "empty"),
+        (b"  \n", "empty"),
         (b"0123456789abcdef" * 3 + b"0123456789abcde", "63 hex digits, expected 64"),
+        (b"0x" + b"ab" * 33, "66 hex digits, expected 64"),
         (b"\xff\xfe\x00binary", "not text"),
+        (b"0123456789abcdef" * 3 + b"0123456789abcdeg", "looks like hex digits but holds 'g'"),
+        (b"ab" * 16 + b"\n" + b"ab" * 16, "more than one line"),
     ],
 )
 def test_a_key_file_that_holds_no_key_is_refused(data, message):
@@ -69,10 +83,13 @@ def test_mavsdk_urls_become_mavutil_addresses():
 def test_bad_key_files_are_a_one_line_error_with_exit_2(tmp_path):
     short = tmp_path / "short.key"
     short.write_text("ab" * 31)
+    mistyped = tmp_path / "mistyped.key"
+    mistyped.write_text("ab" * 31 + "zz")
     cases = {
         "missing": (tmp_path / "nope.key", "cannot read the signing key"),
         "a folder": (tmp_path, "cannot read the signing key"),
         "63 hex digits": (short, "hex digits, expected 64"),
+        "a mistyped hex key": (mistyped, "looks like hex digits but holds 'z'"),
     }
     log_dir = tmp_path / "log"
     for name, (key, message) in cases.items():
@@ -89,11 +106,12 @@ def test_bad_key_files_are_a_one_line_error_with_exit_2(tmp_path):
 
 
 class Spoofer(threading.Thread):
-    """A third party on the GCS link: DO_CHANGE_SPEED to SPOOFED_SPEED every half second, alternately unsigned
-    and signed with a wrong key; it hears every ack the bridge might send it. After each one it reads the
-    speed the bridge's navigator holds."""
+    """A third party on the GCS link: DO_CHANGE_SPEED to SPOOFED_SPEED once every simulated second of the
+    flight (`sim_time`, the bridge's clock), alternately unsigned and signed with a wrong key, so the count
+    is the flight's length and not this host's speed. It keeps every ack the bridge might send it and, after
+    each command, the speed the bridge's navigator holds."""
 
-    def __init__(self, port: int, navigator):
+    def __init__(self, port: int, navigator, sim_time):
         super().__init__(daemon=True)
         from pymavlink.dialects.v20 import common as mavlink
 
@@ -103,6 +121,7 @@ class Spoofer(threading.Thread):
             b"\x42" * 32, sign_outgoing=True, allow_unsigned_callback=lambda mav, msgid: True
         )
         self.navigator = navigator
+        self.sim_time = sim_time
         self.sent = {"unsigned": 0, "wrong key": 0}
         self.acks: list = []
         self.speeds_seen: list[float | None] = []
@@ -111,19 +130,21 @@ class Spoofer(threading.Thread):
     def run(self) -> None:
         self.gcs.wait_heartbeat()  # until the bridge has been heard, pymavlink has nowhere to send to
         kinds = ["unsigned", "wrong key"]
-        n = 0
+        n, last_second = 0, None
         while not self.halt.is_set():
-            kind = kinds[n % 2]
-            self.gcs.mav.signing.sign_outgoing = kind == "wrong key"
-            self.gcs.mav.command_long_send(
-                1, 1, self.mavlink.MAV_CMD_DO_CHANGE_SPEED, 0, 1, SPOOFED_SPEED, -1, 0, 0, 0, 0
-            )
-            self.sent[kind] += 1
-            n += 1
-            ack = self.gcs.wait("COMMAND_ACK", 0.5)
-            if ack is not None:
+            second = int(self.sim_time())
+            if second != last_second:  # a new simulated second (lockstep: at most one a frame)
+                last_second = second
+                kind = kinds[n % 2]
+                self.gcs.mav.signing.sign_outgoing = kind == "wrong key"
+                self.gcs.mav.command_long_send(
+                    1, 1, self.mavlink.MAV_CMD_DO_CHANGE_SPEED, 0, 1, SPOOFED_SPEED, -1, 0, 0, 0, 0
+                )
+                self.sent[kind] += 1
+                n += 1
+                self.speeds_seen.append(self.navigator.speed_override)
+            if (ack := self.gcs.wait("COMMAND_ACK", 0.002)) is not None:
                 self.acks.append(ack)
-            self.speeds_seen.append(self.navigator.speed_override)
 
     def stop(self) -> None:
         self.halt.set()
@@ -148,7 +169,7 @@ def signed_flight(workdir, field_dir, model):
         trusted.close()
         gcs_link = bridge.protocol.links[1]
         rejected_before = gcs_link.rejected_count
-        spoofer = Spoofer(sitl.gcs_port, bridge.protocol.navigator)
+        spoofer = Spoofer(sitl.gcs_port, bridge.protocol.navigator, lambda: bridge.vehicle.t)
         spoofer.start()
         config = sitl.fly_config(
             field=field_dir, model=model, log_dir=workdir / "flight", nominal=NOMINAL, signing_key=key_file
@@ -157,7 +178,12 @@ def signed_flight(workdir, field_dir, model):
             result = asyncio.run(asyncio.wait_for(fly(config), 240))
         finally:
             spoofer.stop()
-        time.sleep(0.5)  # the spoofer's last datagram, still on its way when it stopped
+        # the spoofer's last datagrams may still be on their way: wait (bounded) until the bridge has them
+        deadline = time.monotonic() + 10
+        while gcs_link.rejected_count - rejected_before < sum(spoofer.sent.values()):
+            if time.monotonic() > deadline:
+                break
+            time.sleep(0.05)
         return {
             "result": result,
             "log": read_flight_log(workdir / "flight"),

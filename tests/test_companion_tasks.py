@@ -38,12 +38,15 @@ def test_background_tasks_get_their_grace_then_are_cancelled_and_awaited():
 def test_await_while_runs_the_side_work_and_returns_the_result():
     async def run():
         ticks = []
+        ticked_enough = asyncio.Event()
 
         async def tick():
             ticks.append(1)
+            if len(ticks) >= 5:
+                ticked_enough.set()
 
-        async def slow():
-            await asyncio.sleep(0.3)
+        async def slow():  # returns only once the side work has run while it was awaited
+            await ticked_enough.wait()
             return 42
 
         return await await_while(slow(), tick, interval_s=0.02), len(ticks)

@@ -571,3 +571,67 @@ def test_home_defaults_to_the_first_vertex_of_the_outline_and_the_outline_is_req
     (folder / "field.geojson").unlink()
     with pytest.raises(UserError, match="field.geojson"):
         Bridge(BridgeConfig(field_dir=folder, home=ORIGIN, camera_url="tcp://127.0.0.1:0"))
+
+
+@pytest.mark.slow
+def test_lockstep_clients_hear_each_change_after_the_clock_of_its_instant(field_dir):
+    """In lockstep a client hears nothing between two sync instants, and at each one SYSTEM_TIME comes first:
+    every change it hears (an item reached, a new mission item, a new mode) follows a time stamp of the
+    instant that reports it, and precedes that instant's GLOBAL_POSITION_INT. The companion stamps events
+    with the latest vehicle time it heard; before, the items reached went out mid-interval and the mode and
+    progress before the instant's first stamp, so a change was stamped at the instant before or at its
+    own, as the host's threads happened to run (the Ray run's flight time of 19.999 s against 18.999 s)."""
+    port = free_port()
+    bridge = start_bridge(field_dir, port, clock=ClockMode.LOCKSTEP, speedup=50.0, exit_on_landed=True)
+    gcs = Gcs(port)
+    camera = CameraClient(bridge.camera_url, keep_images=False)
+    heard: list = []
+    try:
+        gcs.wait_heartbeat()
+        assert gcs.upload(small_mission(bridge)) == 0
+        wait_for(lambda: bridge.vehicle.has_fix, 10, "a GPS fix")
+        assert gcs.command(mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 1).result == 0
+        assert gcs.command(mavlink.MAV_CMD_MISSION_START, 0, 0).result == 0
+        deadline = time.monotonic() + 120
+        while not bridge.finished and time.monotonic() < deadline:
+            msg = gcs.wait(
+                [
+                    "SYSTEM_TIME",
+                    "GLOBAL_POSITION_INT",
+                    "MISSION_ITEM_REACHED",
+                    "MISSION_CURRENT",
+                    "HEARTBEAT",
+                ],
+                0.2,
+            )
+            if msg is not None and msg.get_srcSystem() == 1:
+                heard.append(msg)
+        assert bridge.finished
+    finally:
+        camera.close()
+        gcs.close()
+        bridge.stop()
+    clock = None  # the latest vehicle time heard, as the companion keeps it
+    last = {"reached": None, "seq": None, "mode": None}
+    changes = []  # [what changed, the clock when heard, the next stamp heard]; PX4's repeats are no change
+    for msg in heard:
+        kind = msg.get_type()
+        if kind in ("SYSTEM_TIME", "GLOBAL_POSITION_INT"):
+            clock = msg.time_boot_ms
+            for change in changes:
+                if change[2] is None:
+                    change[2] = clock  # the first position or time stamp after the change
+            continue
+        if kind == "MISSION_ITEM_REACHED" and msg.seq != last["reached"]:
+            last["reached"] = msg.seq
+            changes.append([f"reached {msg.seq}", clock, None])
+        elif kind == "MISSION_CURRENT" and msg.seq != last["seq"]:
+            last["seq"] = msg.seq
+            changes.append([f"current {msg.seq}", clock, None])
+        elif kind == "HEARTBEAT" and msg.custom_mode != last["mode"]:
+            last["mode"] = msg.custom_mode
+            changes.append([f"mode {msg.custom_mode}", clock, None])
+    in_flight = [c for c in changes if c[1] is not None and c[2] is not None]
+    assert len([c for c in in_flight if c[0].startswith("reached")]) >= 4, changes
+    late = [c for c in in_flight if c[1] != c[2]]  # heard while the client's clock read another instant
+    assert late == [], late
