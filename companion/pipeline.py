@@ -162,6 +162,8 @@ class FramePipeline:
         geotag_wait_ms = (time.monotonic() - waited) * 1000.0
         await control.settle()  # the vehicle's state as of the capture: mode, mission progress
         adapting = control.adapting
+        # what the frame is decided on, as logged (a pilot's command may change the mode meanwhile)
+        mode, mission_current = link.state.mode, link.state.mission_current
         analysis, failure, infer_s = await self._infer(frame.image, t)
         cr, cl = (analysis.cr, analysis.cl) if analysis is not None else (None, None)
         law_cr, true_cr = cr, None
@@ -199,7 +201,6 @@ class FramePipeline:
         command_latency_ms = (time.monotonic() - frame.received) * 1000.0 if ack_s is not None else None
         latency_ms = (time.monotonic() - frame.received) * 1000.0
         self.frames += 1
-        state = link.state
         record = {
             "seq": frame.seq,
             "t": t,
@@ -218,8 +219,8 @@ class FramePipeline:
             "ack_ms": round(ack_s * 1000.0, 2) if ack_s is not None else None,
             "latency_ms": round(latency_ms, 2),
             "command_latency_ms": round(command_latency_ms, 2) if command_latency_ms is not None else None,
-            "mode": state.mode,
-            "mission_current": state.mission_current,
+            "mode": mode,
+            "mission_current": mission_current,
             "adapting": adapting,
             "floor": planner.floor,
             "fallback": fallback or failure,

@@ -50,10 +50,25 @@ def workdir(tmp_path_factory, request) -> Path:
 @pytest.fixture(scope="session")
 def model(tmp_path_factory) -> Path:
     """The flights' segmentation model: the excess-green ONNX graph (a 1 x 1 convolution), so that flights
-    need neither the trained default model nor torch, and cr / cl still respond to the vegetation."""
+    need neither the trained default model nor torch, and cr / cl still respond to the vegetation: the
+    fastest stand-in there is. OVERFOMO_TEST_FLIGHT_MODEL=shipped flies the shipped model instead (its
+    graph and metadata, not its calibrated law, so the flights' laws stay the tests'): the slowest
+    inference a flight test meets, for a run that proves the suite does not depend on the host's speed."""
+    import os
+    import shutil
+
+    from companion.model_info import DEFAULT_MODEL
     from ground_tools.training.export import write_excess_green_model
 
-    return write_excess_green_model(tmp_path_factory.mktemp("exg-model") / "exg.onnx")
+    folder = tmp_path_factory.mktemp("flight-model")
+    choice = os.environ.get("OVERFOMO_TEST_FLIGHT_MODEL", "excess-green")
+    if choice == "shipped":
+        shutil.copy(DEFAULT_MODEL, folder / "shipped.onnx")
+        shutil.copy(DEFAULT_MODEL.with_suffix(".json"), folder / "shipped.json")
+        return folder / "shipped.onnx"
+    if choice != "excess-green":
+        pytest.fail(f"OVERFOMO_TEST_FLIGHT_MODEL={choice!r}: use 'excess-green' (the default) or 'shipped'")
+    return write_excess_green_model(folder / "exg.onnx")
 
 
 @pytest.fixture(scope="session")

@@ -711,8 +711,7 @@ def test_mission_file_pilot_takeover_and_flight_time_budget(workdir, field_dir, 
     mavlink_port, camera_port, gcs_port = free_port(), free_port(socket.SOCK_STREAM), free_port()
     pilot = Pilot(gcs_port, at_item=4, hold_s=3.0)
     pilot.start()
-    # At most 10 x real time between frames, so that the pilot's wall-clock reactions stay within ~0.5 s of
-    # vehicle time.
+    # At most 10 x real time between frames, so that the pilot's hold (3 s of vehicle time) spans frames.
     bridge = SitlBridge(
         field_dir, mavlink_port=mavlink_port, camera_port=camera_port, gcs_port=gcs_port, speedup=10.0
     ).start()
@@ -739,12 +738,13 @@ def test_mission_file_pilot_takeover_and_flight_time_budget(workdir, field_dir, 
     assert any("pilot took over" in m for _, m, _ in messages)
     resent = [t for k, m, t in messages if k == "speed_sent" and "mode change" in m and t >= pilot.held_at]
     assert resent, "the speed was not sent again after the pilot resumed the mission"
-    held = [f for f in log.frames if pilot.held_at + 0.5 < f["t"] < pilot.resumed_at]
-    assert held and not any(f["sent"] for f in held)
-    # The companion notices the hold from the telemetry stream: allow it 1.5 s of vehicle time (150 ms of
-    # wall time at 10 x) on a loaded machine before its frames stop counting as adapting.
-    noticed = [f for f in held if f["t"] > pilot.held_at + 1.5]
-    assert noticed and not any(f["adapting"] for f in noticed)
+    # When the pilot's HOLD lands is wall time (a pilot's); that the companion decides each frame on the
+    # state of its instant is not: every frame taken in HOLD neither adapts nor sends, however loaded the host.
+    held = [f for f in log.frames if f["mode"] == "HOLD"]
+    assert held and all(pilot.held_at <= f["t"] <= pilot.resumed_at + 1.0 for f in held), [
+        f["t"] for f in held
+    ]
+    assert not any(f["sent"] or f["adapting"] for f in held)
     floors = [e for e in log.events if e["kind"] == "budget_floor"]
     assert floors, [m for _, m, _ in messages]
     for f in surveying(log.frames):

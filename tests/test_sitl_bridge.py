@@ -450,11 +450,11 @@ def test_lockstep_stops_simulated_time_until_the_frame_is_acked_while_heartbeats
         camera = CameraClient(bridge.camera_url, ack=False)
         wait_for(lambda: camera.headers, 5, "a frame")
         held_at = bridge.vehicle.t
-        beats = 0
-        deadline = time.monotonic() + 2.6
-        while time.monotonic() < deadline:
+        beats = 0  # the link stays alive in wall time: two more heartbeats come (bounded) while time stands
+        deadline = time.monotonic() + 30
+        while beats < 2 and time.monotonic() < deadline:
             beats += gcs.wait("HEARTBEAT", deadline - time.monotonic()) is not None
-        assert beats >= 2  # the link stays alive in wall time
+        assert beats == 2
         assert bridge.vehicle.t == held_at == pytest.approx(camera.headers[0]["t"], abs=1e-6)
         assert len(camera.headers) == 1
         from mission.frame_stream import encode_ack
