@@ -31,9 +31,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from companion.model_info import read_model_info
-from companion.perception import DEFAULT_MODEL, Segmenter, frame_metrics, load_segmenter
-from companion.runtimes import BackendUnavailable, OpenVinoInt8Runner
+from companion.perception.model_info import read_model_info
+from companion.perception.runtimes import BackendUnavailable, OpenVinoInt8Runner
+from companion.perception.segmenter import DEFAULT_MODEL, Segmenter, frame_metrics, load_segmenter
 
 HELD_OUT_SEED = 1900  # synthetic seeds from here on were never trained on (training: 1000-1011)
 CAMERA_GSD_M = 0.0139

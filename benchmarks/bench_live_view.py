@@ -42,10 +42,10 @@ sys.path.insert(0, str(REPO))
 import aiohttp  # noqa: E402
 
 from benchmarks._sitl import free_port, lockstep_bridge  # noqa: E402
-from companion.app import FlyConfig, fly  # noqa: E402
-from companion.flight_log import FlightLogWriter, read_flight_log  # noqa: E402
-from companion.live_view import LiveLogWriter, LiveView, LiveViewConfig  # noqa: E402
-from companion.perception import load_segmenter  # noqa: E402
+from companion.flight.app import FlyConfig, fly  # noqa: E402
+from companion.live.view import LiveLogWriter, LiveView, LiveViewConfig  # noqa: E402
+from companion.log.flight_log import FlightLogWriter, read_flight_log  # noqa: E402
+from companion.perception.segmenter import load_segmenter  # noqa: E402
 from ground_tools.training.export import write_excess_green_model  # noqa: E402
 from mission.camera import CameraModel  # noqa: E402
 from mission.errors import UserError  # noqa: E402

@@ -29,9 +29,9 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from benchmarks._sitl import lockstep_bridge  # noqa: E402
-from companion.app import FlyConfig, fly  # noqa: E402
-from companion.flight_log import read_flight_log  # noqa: E402
-from companion.perception import DEFAULT_MODEL  # noqa: E402
+from companion.flight.app import FlyConfig, fly  # noqa: E402
+from companion.log.flight_log import read_flight_log  # noqa: E402
+from companion.perception.segmenter import DEFAULT_MODEL  # noqa: E402
 from ground_tools.training.export import write_excess_green_model  # noqa: E402
 from mission.synth import write_synthetic_field  # noqa: E402
 

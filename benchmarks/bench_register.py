@@ -42,7 +42,7 @@ def relative_errors_px(placements, camera) -> tuple[float, float]:
     taken out first."""
     import numpy as np
 
-    from ground_tools.register import pose_error_px, true_pose
+    from ground_tools.register.registration import pose_error_px, true_pose
     from mission.geodesy import WGS84, raster_crs_for, transformer
 
     first = placements[0][0]
@@ -69,9 +69,9 @@ def main() -> int:
         parser.error("--frames must be at least 20")
     from bench_stitch import simulate
 
-    from companion.flight_log import read_flight_log
+    from companion.log.flight_log import read_flight_log
     from ground_tools.frames import camera_of_log
-    from ground_tools.stitch import stitch_log
+    from ground_tools.stitching.stitch import stitch_log
     from mission.synth import write_synthetic_field
 
     work = args.keep or Path(tempfile.mkdtemp(prefix="bench-register-"))

@@ -74,7 +74,7 @@ def write_mosaic_field(folder: Path, size_m=(40.0, 60.0), gsd_m=0.01) -> Path:
 
 
 def lawnmower(vehicle, *, length=50.0, lanes=6, spacing=2.67, speed=5.0):
-    from sitl_bridge.mission import MissionItem
+    from sitl_bridge.protocol.mission import MissionItem
 
     items = [MissionItem(seq=0, frame=2, command=178, param1=1, param2=speed, param3=-1)]
     for lane in range(lanes):
@@ -98,9 +98,9 @@ def lawnmower(vehicle, *, length=50.0, lanes=6, spacing=2.67, speed=5.0):
 def bench_inner(field: Path) -> None:
     from mission.camera import CameraModel
     from mission.frame_stream import encode_frame
-    from sitl_bridge.camera import CameraEmulator, CameraPose
-    from sitl_bridge.params import ParamStore
-    from sitl_bridge.vehicle import SimVehicle, VehicleConfig
+    from sitl_bridge.camera.emulator import CameraEmulator, CameraPose
+    from sitl_bridge.vehicle.params import ParamStore
+    from sitl_bridge.vehicle.sim_vehicle import SimVehicle, VehicleConfig
 
     camera = CameraModel()
     t0 = time.perf_counter()

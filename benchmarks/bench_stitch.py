@@ -31,10 +31,10 @@ CHILD = """
 import json, resource, sys, time
 from pathlib import Path
 import numpy as np
-from ground_tools.register import placement_errors_px
+from ground_tools.register.registration import placement_errors_px
 from ground_tools.frames import camera_of_log
-from ground_tools.stitch import stitch_log
-from companion.flight_log import read_flight_log
+from ground_tools.stitching.stitch import stitch_log
+from companion.log.flight_log import read_flight_log
 register = sys.argv[2] == "register"
 t0 = time.perf_counter()
 result = stitch_log(sys.argv[1], register=register, gnss_sigma_m=1.5)

@@ -6,7 +6,7 @@ The ground sampling distance follows the height (2 H tan(HFOV / 2) / width). One
 pixels to raster pixels covers the frame (a 9 m footprint has no measurable projection curvature); it
 includes the projection's grid convergence and scale at the pose, so 'north' is true north.
 
-The camera emulator (sitl_bridge.camera) renders frames with this map and the oracle's ground truth
+The camera emulator (sitl_bridge.camera.emulator) renders frames with this map and the oracle's ground truth
 (mission.ground_truth) samples labels with it, so both see the same ground.
 """
 

@@ -22,16 +22,16 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from companion.flight_log import read_flight_log
-from companion.perception import load_segmenter
+from companion.log.flight_log import read_flight_log
+from companion.perception.segmenter import load_segmenter
 from ground_tools.frames import camera_of_log
-from ground_tools.gcp import read_gcp_list
-from ground_tools.geotiff import Mosaic
-from ground_tools.register import placement_errors_px, true_pose
-from ground_tools.score import scoring_backend
-from ground_tools.score_grid import load_field_rasters
-from ground_tools.scoring import score_mosaic
-from ground_tools.stitch import stitch_log
+from ground_tools.register.registration import placement_errors_px, true_pose
+from ground_tools.scoring.grid import load_field_rasters
+from ground_tools.scoring.mosaic_score import score_mosaic
+from ground_tools.scoring.score import scoring_backend
+from ground_tools.stitching.gcp import read_gcp_list
+from ground_tools.stitching.geotiff import Mosaic
+from ground_tools.stitching.stitch import stitch_log
 from mission.geodesy import WGS84, transformer
 
 

@@ -24,13 +24,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from companion.g_law import KeyPoints, g_value
-from companion.perception import DEFAULT_MODEL, Segmenter, frame_metrics, softmax_hwc
-from ground_tools.calibration import calibrate_key_points
-from ground_tools.law_calibration import DEFAULT_MIN_CR
-from ground_tools.metrics import ThinClassCounts, thin_class_counts
-from ground_tools.probability_calibration import expected_calibration_error
-from ground_tools.speed_sweep import calibration_speeds
+from companion.law.g_law import KeyPoints, g_value
+from companion.perception.segmenter import DEFAULT_MODEL, Segmenter, frame_metrics, softmax_hwc
+from ground_tools.calibration.key_points import calibrate_key_points
+from ground_tools.calibration.law import DEFAULT_MIN_CR
+from ground_tools.calibration.probabilities import expected_calibration_error
+from ground_tools.calibration.speed_sweep import calibration_speeds
+from ground_tools.scoring.metrics import ThinClassCounts, thin_class_counts
 from mission.motion_blur import blur_length_px, motion_blur
 
 REPORT_SEEDS = (1920, 1921)  # never used: training 1000-1015, validation 1900-1901, temperature 1950-1951

@@ -24,16 +24,16 @@ from pathlib import Path
 from mission.camera import CameraModel
 from mission.errors import UserError
 from mission.frame_stream import DEFAULT_CAMERA_URL, encode_frame
-from sitl_bridge.camera import CameraEmulator, CameraPose, frame_blur_px, frame_gsd_m
-from sitl_bridge.camera_stream import CameraStreamServer
+from sitl_bridge.camera.emulator import CameraEmulator, CameraPose, frame_blur_px, frame_gsd_m
+from sitl_bridge.camera.stream import CameraStreamServer
 from sitl_bridge.clock import DEFAULT_LOCKSTEP_SPEEDUP, ClockMode, SimClock
-from sitl_bridge.events import Text
-from sitl_bridge.faults import Fault
-from sitl_bridge.links import load_signing_key, parse_link_url
-from sitl_bridge.params import ParamError, ParamStore
-from sitl_bridge.protocol import AutopilotProtocol, ProtocolConfig
-from sitl_bridge.px4_profile import DEFAULT_PROFILE, Px4Profile
-from sitl_bridge.vehicle import SimVehicle, VehicleConfig
+from sitl_bridge.protocol.autopilot import AutopilotProtocol, ProtocolConfig
+from sitl_bridge.protocol.links import load_signing_key, parse_link_url
+from sitl_bridge.vehicle.events import Text
+from sitl_bridge.vehicle.faults import Fault
+from sitl_bridge.vehicle.params import ParamError, ParamStore
+from sitl_bridge.vehicle.px4_profile import DEFAULT_PROFILE, Px4Profile
+from sitl_bridge.vehicle.sim_vehicle import SimVehicle, VehicleConfig
 
 log = logging.getLogger(__name__)
 
@@ -71,8 +71,8 @@ class BridgeConfig:
     mission_retry_s: float = 0.25
     lockstep_timeout_s: float = 30.0
     step_s: float = 0.02
-    px4: Px4Profile = DEFAULT_PROFILE  # which PX4 version's behaviour (px4_profile.py)
-    faults: tuple[Fault, ...] = ()  # injected faults (faults.py)
+    px4: Px4Profile = DEFAULT_PROFILE  # which PX4 version's behaviour (vehicle/px4_profile.py)
+    faults: tuple[Fault, ...] = ()  # injected faults (vehicle/faults.py)
 
 
 def _default_home(outline) -> tuple[float, float]:

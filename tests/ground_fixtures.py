@@ -1,6 +1,6 @@
 """Fixtures for the ground-tools tests: small synthetic fields and simulated flight logs.
 
-Frames are rendered by the bridge's camera emulator (sitl_bridge.camera) at poses along a lawnmower path,
+Frames are rendered by the bridge's camera emulator (sitl_bridge.camera.emulator) at poses along a lawnmower path,
 and logged with the companion's FlightLogWriter, so a flight is simulated without the MAVLink loop.
 Imported by tests/test_ground_*.py.
 """
@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from companion.flight_log import FlightLogWriter
+from companion.log.flight_log import FlightLogWriter
 from mission.camera import CameraModel
 from mission.geodesy import WGS84, transformer
 
@@ -84,7 +84,7 @@ def write_flight(
     poses: list[tuple[float, float, float]] | None = None,
 ) -> Path:
     """Simulate a flight over `field` into a flight log folder, as the bridge and the companion would."""
-    from sitl_bridge.camera import CameraEmulator, CameraPose
+    from sitl_bridge.camera.emulator import CameraEmulator, CameraPose
 
     camera = camera or CameraModel()
     emulator = CameraEmulator.from_file(field.folder / "orthomosaic.tif", camera)

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
-    from companion.app import FlyConfig
+    from companion.flight.app import FlyConfig
     from sitl_bridge.bridge import Bridge
 
 ORIGIN = (50.6146, 9.0)  # on UTM zone 32's central meridian: grid north = true north there
@@ -159,7 +159,7 @@ class LockstepSitl:
 
     def fly_config(self, **fields) -> FlyConfig:
         """The companion's configuration for a flight against this bridge: it starts at once, no progress."""
-        from companion.app import FlyConfig
+        from companion.flight.app import FlyConfig
 
         return FlyConfig(
             connect=self.connect_url, camera=self.camera_url, auto_start=True, progress=False, **fields
@@ -180,8 +180,8 @@ def lockstep_sitl(
     parameter overrides as the sitl command takes them), stopped on the way out."""
     from sitl_bridge.bridge import Bridge, BridgeConfig
     from sitl_bridge.clock import ClockMode
-    from sitl_bridge.faults import parse_fault
-    from sitl_bridge.px4_profile import parse_px4_version
+    from sitl_bridge.vehicle.faults import parse_fault
+    from sitl_bridge.vehicle.px4_profile import parse_px4_version
 
     mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
     gcs_port = free_port() if gcs else None

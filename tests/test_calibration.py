@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
 
-from companion.g_law import ClExpectation, KeyPoints, g_value
-from companion.perception import frame_metrics
-from companion.speed_law import CrConditionedLaw, OverFomoLaw
-from ground_tools.calibration import (
+from companion.law.g_law import ClExpectation, KeyPoints, g_value
+from companion.law.speed_law import CrConditionedLaw, OverFomoLaw
+from companion.perception.segmenter import frame_metrics
+from ground_tools.calibration.key_points import (
     CalibrationError,
     band_edge_g,
     calibrate_cr_conditioned,
@@ -13,7 +13,7 @@ from ground_tools.calibration import (
     fit_cl_expectation,
     isotonic_fit,
 )
-from ground_tools.probability_calibration import (
+from ground_tools.calibration.probabilities import (
     apply_temperature,
     expected_calibration_error,
     fit_temperature,
@@ -21,7 +21,12 @@ from ground_tools.probability_calibration import (
     sample_pixels,
     softmax,
 )
-from ground_tools.speed_sweep import calibration_speeds, measure_cl_by_blur, measure_cl_by_speed, sweep_speeds
+from ground_tools.calibration.speed_sweep import (
+    calibration_speeds,
+    measure_cl_by_blur,
+    measure_cl_by_speed,
+    sweep_speeds,
+)
 from mission.errors import UserError
 from mission.motion_blur import blur_length_px
 
@@ -235,7 +240,7 @@ def test_cl_by_blur_length_matches_cl_by_the_speed_of_that_blur():
 
 
 class OnboardMetricsSegmenter(GreennessSegmenter):
-    """A segmenter with its own onboard (cr, cl), as companion.perception.Segmenter.metrics."""
+    """A segmenter with its own onboard (cr, cl), as companion.perception.segmenter.Segmenter.metrics."""
 
     def metrics(self, rgb):
         return 0.5, 0.9 - float(rgb.std()) / 1000.0

@@ -3,10 +3,10 @@ import shutil
 import numpy as np
 import pytest
 
-from companion.law_config import LawConfig
-from companion.law_file import load_law, save_law_config
-from ground_tools.calibration import band_edge_g
-from ground_tools.law_calibration import (
+from companion.law.config import LawConfig
+from companion.law.file import load_law, save_law_config
+from ground_tools.calibration.key_points import band_edge_g
+from ground_tools.calibration.law import (
     calibrate,
     calibration_record,
     rotated_crop,
@@ -168,7 +168,7 @@ def test_help_names_the_law_file(capsys):
 
 def _greenness_onnx(path, *, gain=40.0, threshold=0.08):
     """A real one-layer ONNX model (a 1 x 1 convolution) whose crop and weed logits grow with greenness:
-    it runs through companion.perception.Segmenter like any exported model, and blur makes it doubt."""
+    it runs through companion.perception.segmenter.Segmenter like any exported model, and blur makes it doubt."""
     import onnx
     from onnx import TensorProto, helper, numpy_helper
 
@@ -252,8 +252,8 @@ def test_a_corrupt_model_is_one_line_and_no_law_file(field_dir, tmp_path, capsys
 
 
 def test_calibrate_law_cr_conditioned_writes_the_conditioned_kind(field_dir, tmp_path, capsys):
-    from companion.g_law import g1
-    from companion.speed_law import CrConditionedLaw
+    from companion.law.g_law import g1
+    from companion.law.speed_law import CrConditionedLaw
 
     model = _greenness_onnx(tmp_path / "green.onnx")
     out = tmp_path / "law.toml"

@@ -4,7 +4,7 @@ import socket
 import numpy as np
 import pytest
 
-from companion.cameras import (
+from companion.flight.cameras import (
     Backoff,
     CameraClosed,
     CameraError,

@@ -4,7 +4,7 @@ import io
 import subprocess
 import sys
 
-from companion.flight_display import FlightDisplay, format_status
+from companion.log.display import FlightDisplay, format_status
 from mission.frame_stream import DEFAULT_CAMERA_URL
 from overfomo.cli import build_parser
 
@@ -50,10 +50,10 @@ def test_status_line_and_events_go_to_the_stream():
 def test_which_law_flies(tmp_path, caplog):
     import pytest
 
-    from companion.fly_config import law_file_for_model
-    from companion.g_law import KeyPoints
-    from companion.law_config import LawConfig
-    from companion.law_file import load_law, save_law_config
+    from companion.flight.fly_config import law_file_for_model
+    from companion.law.config import LawConfig
+    from companion.law.file import load_law, save_law_config
+    from companion.law.g_law import KeyPoints
     from mission.errors import UserError
 
     model = tmp_path / "net.onnx"
@@ -91,11 +91,11 @@ def test_which_law_flies(tmp_path, caplog):
 
 def test_a_flight_warns_when_its_law_was_calibrated_for_another_speed(tmp_path, caplog):
     """The app's preflight goes through the one law loader, so the warning reaches a real flight."""
-    from companion.fly_config import law_file_for_model
-    from companion.g_law import KeyPoints
-    from companion.law_config import LawConfig
-    from companion.law_file import save_law_config
-    from companion.preflight import check_inputs
+    from companion.flight.fly_config import law_file_for_model
+    from companion.flight.preflight import check_inputs
+    from companion.law.config import LawConfig
+    from companion.law.file import save_law_config
+    from companion.law.g_law import KeyPoints
     from mission.field import load_field_dir
     from mission.formats import write_mission
     from mission.items import build_mission

@@ -2,14 +2,14 @@ import math
 
 import pytest
 
-from companion.control import (
+from companion.law.control import (
     SafetyLimits,
     SpeedCommander,
     SpeedPlanner,
     budget_verdict,
     remaining_path_m,
 )
-from companion.speed_law import ConstantLaw, OverFomoLaw
+from companion.law.speed_law import ConstantLaw, OverFomoLaw
 from mission.errors import UserError
 
 BARE = (0.02, 0.9)  # sparse, confident: the paper's law speeds up

@@ -29,9 +29,9 @@ import numpy as np
 import pytest
 from sitl_fixtures import FLIGHT_FIELD_SIZE, LossyUdpRelay, bridge_home, free_port, planned_survey
 
-from companion.app import EXIT_OK, FlyConfig, fly
-from companion.flight_log import read_flight_log
-from companion.speed_law import OverFomoLaw
+from companion.flight.app import EXIT_OK, FlyConfig, fly
+from companion.law.speed_law import OverFomoLaw
+from companion.log.flight_log import read_flight_log
 from mission.frame_stream import ACK_MAGIC, FRAME_MAGIC, encode_ack
 from mission.geodesy import LocalFrame
 
@@ -370,7 +370,7 @@ def test_lockstep_frames_never_wait_out_the_geotag_wait(overfomo_flight):
     """The bridge sends each frame instant's pose with the frame, stamped in whole milliseconds: no frame
     waits GEOTAG_WAIT_S for a later sample (which, in lockstep, never comes before the frame's ack). When
     the truncated stamp was taken for an earlier instant, every other frame did: 90 s of each demo flight."""
-    from companion.pipeline import GEOTAG_WAIT_S
+    from companion.flight.pipeline import GEOTAG_WAIT_S
 
     _, log, _ = overfomo_flight
     waits = [f["geotag_wait_ms"] for f in log.frames if f["t"] is not None]
@@ -441,7 +441,7 @@ def test_constant_law_mission_completes_at_the_nominal_speed(constant_flight, ov
 
 @pytest.fixture(scope="module")
 def faulty_flight(workdir, field_dir, model):
-    from companion.perception import Segmenter
+    from companion.perception.segmenter import Segmenter
 
     # Between frames the simulation runs at most 5 x real time here (50 by default): telemetry flows in
     # wall-clock time, and "back to nominal within 2 s" is 2 s of vehicle time.

@@ -1,5 +1,5 @@
-"""The guards for real vehicles (companion.guards), their pure decisions one by one; what the telemetry
-messages mean for them (companion.vehicle_state); how they end a flight (companion.outcome); the flags' bad
+"""The guards for real vehicles (companion.flight.guards), their pure decisions one by one; what the telemetry
+messages mean for them (companion.link.vehicle_state); how they end a flight (companion.flight.outcome); the flags' bad
 input. The flights with the matching faults are in test_companion_guards_e2e.py."""
 
 from __future__ import annotations
@@ -11,8 +11,7 @@ import pytest
 from cli_fixtures import run_cli
 from pymavlink.dialects.v20 import common as mavlink
 
-from companion.control import SpeedCommander
-from companion.guards import (
+from companion.flight.guards import (
     BatteryTrend,
     FailsafeMonitor,
     GuardConfig,
@@ -21,7 +20,7 @@ from companion.guards import (
     failsafe_text,
     mission_rejection_text,
 )
-from companion.outcome import (
+from companion.flight.outcome import (
     EXIT_ABORTED,
     EXIT_OK,
     FINISH,
@@ -31,7 +30,8 @@ from companion.outcome import (
     OutcomeRules,
     VehicleView,
 )
-from companion.vehicle_state import VehicleState
+from companion.law.control import SpeedCommander
+from companion.link.vehicle_state import VehicleState
 from mission.errors import UserError
 
 # --- configuration --------------------------------------------------------------------------------------

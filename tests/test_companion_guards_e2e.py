@@ -1,4 +1,4 @@
-"""End-to-end: the companion's guards (companion.guards) against the real SITL bridge in lockstep, one flight
+"""End-to-end: the companion's guards (companion.flight.guards) against the real SITL bridge in lockstep, one flight
 per fault, each ending in the documented action with the flight log saying so:
 
 - stall: PX4's feasibility check rejects the mission (MIS_TKO_LAND_REQ 2: a landing item required, the
@@ -22,9 +22,9 @@ from pathlib import Path
 import pytest
 from sitl_fixtures import lockstep_sitl, planned_survey
 
-from companion.app import EXIT_ABORTED, EXIT_OK, fly
-from companion.flight_log import read_flight_log
-from companion.guards import GuardConfig
+from companion.flight.app import EXIT_ABORTED, EXIT_OK, fly
+from companion.flight.guards import GuardConfig
+from companion.log.flight_log import read_flight_log
 
 pytestmark = pytest.mark.slow  # every test here flies
 

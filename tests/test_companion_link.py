@@ -1,5 +1,5 @@
-"""The link's pure parts: geotag interpolation, the vehicle clock (companion.geotag), mission item conversion
-and comparison (companion.mission_transfer); and the link against no vehicle at all (a clear error of its
+"""The link's pure parts: geotag interpolation, the vehicle clock (companion.link.geotag), mission item conversion
+and comparison (companion.link.mission_transfer); and the link against no vehicle at all (a clear error of its
 own kind, not a hang)."""
 
 import asyncio
@@ -9,9 +9,9 @@ from types import SimpleNamespace
 
 import pytest
 
-from companion.geotag import PositionHistory, PositionSample, VehicleClock, parse_global_position_int
-from companion.link import LinkConfig, LinkError, VehicleLink, check_connection_url
-from companion.mission_transfer import mission_differences, to_mavsdk_item
+from companion.link.geotag import PositionHistory, PositionSample, VehicleClock, parse_global_position_int
+from companion.link.mission_transfer import mission_differences, to_mavsdk_item
+from companion.link.vehicle_link import LinkConfig, LinkError, VehicleLink, check_connection_url
 from mission.errors import UnreachableError, UserError
 from mission.geodesy import LocalFrame
 

@@ -22,8 +22,8 @@ import pytest
 from cli_fixtures import run_cli
 from sitl_fixtures import lockstep_sitl
 
-from companion.app import EXIT_OK, fly
-from companion.flight_log import read_flight_log
+from companion.flight.app import EXIT_OK, fly
+from companion.log.flight_log import read_flight_log
 
 MAVPROXY = shutil.which("mavproxy.py", path=str(Path(sys.executable).parent)) or shutil.which("mavproxy.py")
 NOMINAL = 3.0
@@ -169,7 +169,7 @@ def test_the_home_row_is_recognised_and_only_it(waypoints):
 
     from pymavlink.dialects.v20 import common as mavlink
 
-    from companion.mission_transfer import is_wpl_home_row
+    from companion.link.mission_transfer import is_wpl_home_row
     from mission.formats import read_mission
 
     uploaded = wpl_rows_as_uploaded(waypoints)
@@ -186,8 +186,8 @@ def test_the_home_row_is_recognised_and_only_it(waypoints):
 def test_the_home_row_never_makes_a_far_mission_look_local(waypoints):
     from dataclasses import replace
 
-    from companion.mission_transfer import to_mavsdk_item
-    from companion.preflight import mission_from_vehicle
+    from companion.flight.preflight import mission_from_vehicle
+    from companion.link.mission_transfer import to_mavsdk_item
     from mission.errors import UserError
 
     uploaded = wpl_rows_as_uploaded(waypoints)

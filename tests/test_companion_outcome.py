@@ -1,10 +1,10 @@
-"""How a flight ends (companion.outcome): the state machine on its own, no sockets, explicit times."""
+"""How a flight ends (companion.flight.outcome): the state machine on its own, no sockets, explicit times."""
 
 from dataclasses import replace
 
 import pytest
 
-from companion.outcome import (
+from companion.flight.outcome import (
     CAMERA_ENDED,
     EXIT_ABORTED,
     EXIT_OK,

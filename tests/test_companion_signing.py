@@ -1,6 +1,6 @@
 """MAVLink 2 signing end to end: `overfomo fly --signing-key FILE` against `overfomo sitl --signing-key FILE`.
 
-MAVSDK cannot sign, so the companion puts its signing router (companion.signing) in front of it. The flight
+MAVSDK cannot sign, so the companion puts its signing router (companion.link.signing) in front of it. The flight
 is signed and works; a third party on the bridge's GCS link (pymavlink) sends DO_CHANGE_SPEED unsigned and
 signed with a wrong key all through the flight, and the bridge ignores every one of them, while a command
 signed with the right key is answered. A key file that is not a key: a one-line error, exit 2, no log.
@@ -18,9 +18,9 @@ import pytest
 from cli_fixtures import run_cli
 from sitl_fixtures import Gcs, free_port, lockstep_sitl
 
-from companion.app import EXIT_OK, fly
-from companion.flight_log import read_flight_log
-from companion.signing import SigningKeyError, load_signing_key, mavutil_address, parse_signing_key
+from companion.flight.app import EXIT_OK, fly
+from companion.link.signing import SigningKeyError, load_signing_key, mavutil_address, parse_signing_key
+from companion.log.flight_log import read_flight_log
 from mission.errors import UserError
 
 NOMINAL = 3.0
@@ -31,7 +31,7 @@ SPOOFED_SPEED = 0.7  # m/s: far below the law's floor, unmistakable if it ever t
 
 
 def test_the_key_file_format_is_the_bridges(tmp_path):
-    from sitl_bridge.links import load_signing_key as bridge_key
+    from sitl_bridge.protocol.links import load_signing_key as bridge_key
 
     hex_key = tmp_path / "hex.key"
     hex_key.write_text("00112233445566778899aabbccddeeff" * 2 + "\n")
@@ -204,7 +204,7 @@ def test_the_router_passes_only_good_signatures_and_signs_what_mavsdk_sends():
     key, and the vehicle's side gets MAVSDK's plain frame signed with it."""
     from pymavlink.dialects.v20 import common as mavlink
 
-    from companion.signing import SigningRouter, signing_timestamp
+    from companion.link.signing import SigningRouter, signing_timestamp
 
     key = bytes(range(32))
     vehicle_port = free_port()

@@ -1,4 +1,4 @@
-"""Task lifetimes (companion.tasks) and the app's use of the event loop: nothing it starts outlives it, and
+"""Task lifetimes (companion.flight.tasks) and the app's use of the event loop: nothing it starts outlives it, and
 it leaves the caller's loop as it found it."""
 
 import asyncio
@@ -6,7 +6,7 @@ import threading
 
 import pytest
 
-from companion.tasks import BackgroundTasks, await_while
+from companion.flight.tasks import BackgroundTasks, await_while
 
 
 def test_background_tasks_get_their_grace_then_are_cancelled_and_awaited():
@@ -82,7 +82,7 @@ def test_await_while_cancelled_cancels_what_it_awaits():
 def test_fly_leaves_the_callers_default_executor_alone(tmp_path):
     import concurrent.futures
 
-    from companion.app import FlyConfig, fly
+    from companion.flight.app import FlyConfig, fly
     from mission.errors import UnreachableError
 
     async def run():

@@ -162,7 +162,7 @@ def test_the_report_and_its_figures_are_redrawn_from_the_results_without_flying(
 
 
 def test_pareto_front():
-    from ground_tools.evaluation_figures import pareto_front
+    from ground_tools.report.evaluation_figures import pareto_front
 
     points = [(100.0, 1.2), (90.0, 1.25), (120.0, 1.3), (95.0, 1.1), (90.0, 1.25)]
     assert [points[i] for i in pareto_front(points)][:1] == [(90.0, 1.25)]
@@ -226,7 +226,7 @@ def test_the_report_draws_the_comparison_from_the_kept_maps_and_scores_no_mosaic
 
     from ground_fixtures import GreennessSegmenter, open_field, write_flight
 
-    import ground_tools.scoring as scoring
+    import ground_tools.scoring.mosaic_score as scoring
     from overfomo.evaluation.paths import EvalPaths
     from overfomo.evaluation.runner import run_evaluation
     from overfomo.evaluation.specs import EvalConfig

@@ -1,4 +1,4 @@
-"""Per-frame IoU against blur (ground_tools.frame_scores, `overfomo frame-iou`): the truth under a frame at
+"""Per-frame IoU against blur (ground_tools.scoring.frame_scores, `overfomo frame-iou`): the truth under a frame at
 its true pose is what the camera emulator saw, the binning maths, the blur each flight was rendered with,
 and the refusals."""
 
@@ -10,8 +10,8 @@ import pytest
 from cli_fixtures import run_cli
 from ground_fixtures import copy_field, write_flight
 
-from companion.flight_log import read_flight_log
-from ground_tools.frame_scores import (
+from companion.log.flight_log import read_flight_log
+from ground_tools.scoring.frame_scores import (
     BlurSetting,
     FieldTruth,
     FrameScore,
@@ -22,7 +22,7 @@ from ground_tools.frame_scores import (
     survey_frames,
 )
 from mission.camera import CameraModel
-from sitl_bridge.camera import CameraEmulator, frame_blur_px
+from sitl_bridge.camera.emulator import CameraEmulator, frame_blur_px
 
 # Painted orthomosaic colours (soil, crop, weed): a segmenter that reads them back knows the answer.
 PALETTE = np.array([(120, 90, 60), (40, 200, 60), (230, 40, 40)], np.float32)

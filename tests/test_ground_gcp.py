@@ -1,4 +1,4 @@
-"""Ground control points (ground_tools/gcp.py, `overfomo gcp`, `overfomo stitch --gcp`): OpenDroneMap's
+"""Ground control points (ground_tools/stitching/gcp.py, `overfomo gcp`, `overfomo stitch --gcp`): OpenDroneMap's
 gcp_list.txt read and written; the solve pulled onto surveyed points; a simulated flight with GNSS error
 registered with GCPs made from its truth lands on the ground, where registration alone keeps the flight's
 mean GNSS error; bad input."""
@@ -11,7 +11,13 @@ from cli_fixtures import run_cli
 from ground_fixtures import degrade_geotags, write_flight
 
 from ground_tools.frames import FramePose, frame_to_ground
-from ground_tools.gcp import (
+from ground_tools.register.registration import (
+    GroundAnchor,
+    RegistrationConfig,
+    placement_errors_px,
+    solve_poses,
+)
+from ground_tools.stitching.gcp import (
     GcpList,
     GcpObservation,
     file_crs,
@@ -22,8 +28,7 @@ from ground_tools.gcp import (
     parse_gcp_list,
     read_gcp_list,
 )
-from ground_tools.register import GroundAnchor, RegistrationConfig, placement_errors_px, solve_poses
-from ground_tools.stitch import stitch_log
+from ground_tools.stitching.stitch import stitch_log
 from mission.camera import CameraModel
 from mission.errors import UserError
 

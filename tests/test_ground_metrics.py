@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from ground_tools.metrics import (
+from ground_tools.scoring.metrics import (
     BACKGROUND,
     CROP,
     WEED,
@@ -104,7 +104,7 @@ def test_confusion_matrix_hand_computed():
 
 
 def test_thin_class_counts_split_thin_from_wide_and_tolerate_one_pixel():
-    from ground_tools.metrics import thin_class_counts
+    from ground_tools.scoring.metrics import thin_class_counts
 
     truth = np.zeros((10, 10), dtype=np.uint8)
     truth[0:5, 1] = 2  # a 1-px blade: thin

@@ -10,9 +10,9 @@ import pytest
 from cli_fixtures import run_cli
 from ground_fixtures import degrade_geotags, write_flight
 
-from companion.flight_log import read_flight_log
+from companion.log.flight_log import read_flight_log
 from ground_tools.frames import FramePose, frame_to_ground
-from ground_tools.register import (
+from ground_tools.register.registration import (
     PairMatch,
     RegistrationConfig,
     candidate_pairs,
@@ -25,7 +25,7 @@ from ground_tools.register import (
     register_frames,
     solve_poses,
 )
-from ground_tools.stitch import stitch_log
+from ground_tools.stitching.stitch import stitch_log
 from mission.camera import CameraModel
 
 CAMERA = CameraModel()
@@ -44,7 +44,7 @@ def noisy_log(exact_log, tmp_path_factory):
 
 
 def _with_truth(placements) -> list[tuple[FramePose, FramePose]]:
-    from ground_tools.register import true_pose
+    from ground_tools.register.registration import true_pose
     from mission.geodesy import WGS84, raster_crs_for, transformer
 
     first = placements[0][0]

@@ -7,12 +7,12 @@ import pytest
 from cli_fixtures import run_cli
 from ground_fixtures import GreennessSegmenter, copy_field, lawnmower_poses, synthetic_field, write_flight
 
-from ground_tools.geotiff import read_mosaic, write_mosaic
-from ground_tools.score import ScoreRun, run_score
-from ground_tools.score_grid import load_field_rasters
-from ground_tools.scoring import score_mosaic
-from ground_tools.stitch import stitch_log
-from ground_tools.tiled_segmentation import segment_tiled
+from ground_tools.scoring.grid import load_field_rasters
+from ground_tools.scoring.mosaic_score import score_mosaic
+from ground_tools.scoring.score import ScoreRun, run_score
+from ground_tools.scoring.tiled_segmentation import segment_tiled
+from ground_tools.stitching.geotiff import read_mosaic, write_mosaic
+from ground_tools.stitching.stitch import stitch_log
 from mission.camera import CameraModel
 from mission.errors import UserError
 
@@ -133,8 +133,8 @@ def test_score_refuses_a_missing_source(field, tmp_path):
 
 
 def test_flight_summary_times_the_survey_and_checks_the_vehicle_obeyed_the_commands(tmp_path):
-    from companion.flight_log import FlightLog
-    from ground_tools.scoring import flight_summary
+    from companion.log.flight_log import FlightLog
+    from ground_tools.scoring.mosaic_score import flight_summary
 
     def frames(measured, commanded):
         return [

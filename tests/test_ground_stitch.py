@@ -8,13 +8,13 @@ import pytest
 from cli_fixtures import run_cli
 from ground_fixtures import write_flight
 
-from companion.flight_log import FlightLogWriter
+from companion.log.flight_log import FlightLogWriter
 from ground_tools.frames import FramePose, footprint_corners, frame_to_ground
-from ground_tools.geotiff import read_mosaic, write_mosaic
-from ground_tools.mosaic import MosaicGrid
-from ground_tools.score_grid import load_field_rasters
-from ground_tools.scoring import score_mosaic
-from ground_tools.stitch import stitch_log
+from ground_tools.scoring.grid import load_field_rasters
+from ground_tools.scoring.mosaic_score import score_mosaic
+from ground_tools.stitching.geotiff import read_mosaic, write_mosaic
+from ground_tools.stitching.mosaic import MosaicGrid
+from ground_tools.stitching.stitch import stitch_log
 from mission.camera import CameraModel
 from mission.errors import UserError
 from mission.geodesy import WGS84, transformer
@@ -127,7 +127,7 @@ def test_missing_frames_and_a_truncated_last_line_are_read_around(sharp_log, tmp
 
 
 def test_low_frames_are_left_out(field, tmp_path):
-    from sitl_bridge.camera import CameraEmulator, CameraPose
+    from sitl_bridge.camera.emulator import CameraEmulator, CameraPose
 
     emulator = CameraEmulator.from_file(field.folder / "orthomosaic.tif", CAMERA)
     lon, lat = transformer(field.crs, WGS84).transform(field.transform.c + 6, field.transform.f - 8)

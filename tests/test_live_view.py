@@ -1,4 +1,4 @@
-"""The live view (companion.live_view, `overfomo watch`, `overfomo fly --live-view`):
+"""The live view (companion.live.view, `overfomo watch`, `overfomo fly --live-view`):
 
 - following a flight log folder as it grows, and replaying it; each frame's image and the model's class map
   over it served;
@@ -32,11 +32,11 @@ import numpy as np
 import pytest
 from sitl_fixtures import free_port
 
-from companion.flight_log import FlightLogWriter, read_flight_log
-from companion.live_feed import CLIENT_QUEUE_LENGTH, LiveFeed
-from companion.live_images import BACKGROUND_DIM, PAGE_IMAGE_WIDTH_PX, overlay
-from companion.live_server import TOKEN_COOKIE, LiveViewConfig, LiveViewServer, parse_listen
-from companion.live_view import serve_flight_log
+from companion.live.feed import CLIENT_QUEUE_LENGTH, LiveFeed
+from companion.live.images import BACKGROUND_DIM, PAGE_IMAGE_WIDTH_PX, overlay
+from companion.live.server import TOKEN_COOKIE, LiveViewConfig, LiveViewServer, parse_listen
+from companion.live.view import serve_flight_log
+from companion.log.flight_log import FlightLogWriter, read_flight_log
 from mission.errors import UserError
 
 REPO = Path(__file__).resolve().parents[1]
@@ -557,7 +557,7 @@ def test_the_page_shows_the_flight_live_in_chromium(tmp_path):
     from sitl_fixtures import FLIGHT_FIELD_SEED, FLIGHT_FIELD_SIZE
     from test_companion_flight import SitlBridge, fly_config
 
-    from companion.app import EXIT_OK, fly
+    from companion.flight.app import EXIT_OK, fly
     from ground_tools.training.export import write_excess_green_model
     from mission.synth import write_synthetic_field
 
@@ -642,7 +642,7 @@ def test_the_page_shows_the_flight_live_in_chromium(tmp_path):
 def test_fly_live_view_serves_pages_a_small_image_made_only_while_one_is_open(tmp_path):
     import cv2
 
-    from companion.live_view import LiveView
+    from companion.live.view import LiveView
 
     big = np.full((480, 640, 3), (200, 40, 10), np.uint8)
 

@@ -19,9 +19,9 @@ import pytest
 from sitl_fixtures import FLIGHT_FIELD_SEED, FLIGHT_FIELD_SIZE, ORIGIN, Gcs, free_port, write_field
 from test_companion_flight import run_flight
 
-from companion.app import EXIT_OK
-from companion.control import SafetyLimits
-from ground_tools.scoring import flight_summary
+from companion.flight.app import EXIT_OK
+from companion.law.control import SafetyLimits
+from ground_tools.scoring.mosaic_score import flight_summary
 from ground_tools.training.export import write_excess_green_model
 
 # What the wall clock decides: how long things took here. Everything else in a frame record must repeat.
@@ -95,7 +95,7 @@ def test_lockstep_holds_simulated_time_on_the_ground_until_the_take_off(tmp_path
 
 @pytest.mark.slow  # two flights
 def test_the_same_lockstep_flight_flown_twice_gives_the_same_frames(tmp_path):
-    from companion.perception import Segmenter
+    from companion.perception.segmenter import Segmenter
     from mission.synth import write_synthetic_field
 
     field = write_synthetic_field(tmp_path / "field", seed=FLIGHT_FIELD_SEED, size_m=FLIGHT_FIELD_SIZE)

@@ -131,8 +131,8 @@ import json
 import numpy as np
 import openvino
 from pymavlink import mavutil
-from companion.model_info import DEFAULT_MODEL, read_model_info
-from companion.perception import Segmenter
+from companion.perception.model_info import DEFAULT_MODEL, read_model_info
+from companion.perception.segmenter import Segmenter
 
 link = mavutil.mavlink_connection("udpin:127.0.0.1:0")
 link.close()

@@ -1,4 +1,4 @@
-"""companion.perception: cr/cl on hand-built probability maps, the Segmenter's backends, the automatic choice
+"""companion.perception.segmenter: cr/cl on hand-built probability maps, the Segmenter's backends, the automatic choice
 among them (with its fallbacks when OpenVINO or the int8 files are missing), and its errors."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import sys
 import numpy as np
 import pytest
 
-from companion.perception import (
+from companion.perception.segmenter import (
     Segmenter,
     frame_metrics,
     load_segmenter,
@@ -208,7 +208,7 @@ def test_metrics_at_the_onboard_resolution(tiny_model, tmp_path, frame):
 
 
 def test_the_shipped_default_model_segments_a_synthetic_frame():
-    from companion.architectures import ARCHITECTURES
+    from companion.perception.architectures import ARCHITECTURES
     from mission.synth import synthesize
 
     segmenter = Segmenter.default()
@@ -288,8 +288,8 @@ def test_a_named_int8_file_that_is_missing_is_an_error_when_asked_for(tiny_model
 
 
 def test_the_backend_chosen_is_named_in_the_flight_log(tiny_model, tmp_path):
-    from companion.flight_log import FlightLogWriter, read_flight_log
-    from companion.flight_metadata import _describe_segmenter
+    from companion.log.flight_log import FlightLogWriter, read_flight_log
+    from companion.log.metadata import _describe_segmenter
 
     segmenter = load_segmenter(tiny_model)
     with FlightLogWriter(tmp_path / "log", {"model": _describe_segmenter(segmenter, tiny_model)}):
@@ -301,7 +301,7 @@ def test_the_backend_chosen_is_named_in_the_flight_log(tiny_model, tmp_path):
 
 
 def test_load_segmenter_takes_the_default_model_and_warms_up(tiny_model):
-    from companion.perception import DEFAULT_MODEL
+    from companion.perception.segmenter import DEFAULT_MODEL
 
     assert load_segmenter(None, "onnxruntime").path == DEFAULT_MODEL
     pytest.importorskip("openvino")

@@ -15,8 +15,8 @@ ov = pytest.importorskip("openvino")
 pytest.importorskip("nncf")
 torch = pytest.importorskip("torch")
 
-from companion.architectures import build_model  # noqa: E402
-from companion.perception import Segmenter, frame_metrics  # noqa: E402
+from companion.perception.architectures import build_model  # noqa: E402
+from companion.perception.segmenter import Segmenter, frame_metrics  # noqa: E402
 from ground_tools.training.export import base_metadata, export_model_files  # noqa: E402
 from ground_tools.training.quantize import (  # noqa: E402
     FP32_SCOPES,

@@ -16,7 +16,7 @@ from mission.errors import FieldError
 from mission.footprint import ground_axes
 from mission.geodesy import WGS84, transformer
 from mission.motion_blur import blur_length_px, motion_blur
-from sitl_bridge.camera import CameraEmulator, CameraPose, load_mosaic, render_frame
+from sitl_bridge.camera.emulator import CameraEmulator, CameraPose, load_mosaic, render_frame
 
 CAMERA = CameraModel()
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from sitl_bridge.clock import MAX_CATCH_UP_WALL_S, ClockMode, SimClock
-from sitl_bridge.params import (
+from sitl_bridge.vehicle.params import (
     PARAM_INT32,
     PARAM_REAL32,
     ParamError,

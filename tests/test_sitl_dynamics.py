@@ -9,12 +9,12 @@ import math
 import pytest
 
 from sitl_bridge.dialect import mavlink
-from sitl_bridge.dynamics import Environment, Limits, PhysicalState, Setpoint, corner_speed, step
-from sitl_bridge.events import Disarmed, ItemReached, Landed, Text
-from sitl_bridge.flight_mode import FlightMode
-from sitl_bridge.mission import MissionItem
-from sitl_bridge.params import ParamStore
-from sitl_bridge.vehicle import SimVehicle, VehicleConfig
+from sitl_bridge.protocol.mission import MissionItem
+from sitl_bridge.vehicle.dynamics import Environment, Limits, PhysicalState, Setpoint, corner_speed, step
+from sitl_bridge.vehicle.events import Disarmed, ItemReached, Landed, Text
+from sitl_bridge.vehicle.flight_mode import FlightMode
+from sitl_bridge.vehicle.params import ParamStore
+from sitl_bridge.vehicle.sim_vehicle import SimVehicle, VehicleConfig
 
 HOME = (50.6146, 9.0)
 GROUND = mavlink.SPEED_TYPE_GROUNDSPEED

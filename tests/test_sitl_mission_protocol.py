@@ -10,7 +10,7 @@ os.environ["MAVLINK20"] = "1"
 
 from pymavlink.dialects.v20 import common as mavlink
 
-from sitl_bridge.mission import MissionTransfer
+from sitl_bridge.protocol.mission import MissionTransfer
 
 MISSION_ACCEPTED = mavlink.MAV_MISSION_ACCEPTED
 MISSION_INVALID_SEQUENCE = mavlink.MAV_MISSION_INVALID_SEQUENCE

@@ -8,15 +8,22 @@ import math
 import pytest
 
 from sitl_bridge.dialect import mavlink
-from sitl_bridge.dynamics import Environment, Limits, PhysicalState, Setpoint, max_speed_from_distance, step
-from sitl_bridge.events import ItemReached, ModeChanged, Text
-from sitl_bridge.faults import Fault, FaultSchedule, parse_fault
-from sitl_bridge.flight_mode import FlightMode
-from sitl_bridge.mission import MissionItem, MissionTransfer
-from sitl_bridge.params import ParamStore
-from sitl_bridge.px4_profile import PROFILES, parse_px4_version
-from sitl_bridge.telemetry import Telemetry
-from sitl_bridge.vehicle import SimVehicle, VehicleConfig
+from sitl_bridge.protocol.mission import MissionItem, MissionTransfer
+from sitl_bridge.protocol.telemetry import Telemetry
+from sitl_bridge.vehicle.dynamics import (
+    Environment,
+    Limits,
+    PhysicalState,
+    Setpoint,
+    max_speed_from_distance,
+    step,
+)
+from sitl_bridge.vehicle.events import ItemReached, ModeChanged, Text
+from sitl_bridge.vehicle.faults import Fault, FaultSchedule, parse_fault
+from sitl_bridge.vehicle.flight_mode import FlightMode
+from sitl_bridge.vehicle.params import ParamStore
+from sitl_bridge.vehicle.px4_profile import PROFILES, parse_px4_version
+from sitl_bridge.vehicle.sim_vehicle import SimVehicle, VehicleConfig
 
 HOME = (50.6146, 9.0)
 GROUND, AIR = mavlink.SPEED_TYPE_GROUNDSPEED, mavlink.SPEED_TYPE_AIRSPEED

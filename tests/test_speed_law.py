@@ -6,7 +6,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from companion.g_law import (
+from companion.law.config import LawConfig
+from companion.law.file import load_law, load_law_config, save_law_config
+from companion.law.g_law import (
     ClExpectation,
     HeadroomSchedule,
     KeyPoints,
@@ -19,9 +21,7 @@ from companion.g_law import (
     w1,
     w2,
 )
-from companion.law_config import LawConfig
-from companion.law_file import load_law, load_law_config, save_law_config
-from companion.speed_law import ConstantLaw, CrConditionedLaw, OverFomoLaw
+from companion.law.speed_law import ConstantLaw, CrConditionedLaw, OverFomoLaw
 from mission.errors import UserError
 
 TEST_DATA = Path(__file__).parent / "data"
@@ -495,7 +495,7 @@ def test_a_headroom_schedule_gives_each_nominal_its_own_band(tmp_path):
 
 def test_the_shipped_models_law_only_slows_down_below_6_mps_and_reads_cr_alone():
     """companion/models/default-law.toml, what `overfomo fly` flies with the shipped model (README)."""
-    from companion.fly_config import law_file_for_model
+    from companion.flight.fly_config import law_file_for_model
 
     shipped = law_file_for_model(None)
     assert shipped == REPO / "companion" / "models" / "default-law.toml"

@@ -7,7 +7,7 @@ import shutil
 import pytest
 from ground_fixtures import degrade_geotags, write_flight
 
-from ground_tools.stitch import geotags_exact_in_log, stitch_log
+from ground_tools.stitching.stitch import geotags_exact_in_log, stitch_log
 
 
 @pytest.fixture(scope="module")
@@ -65,13 +65,13 @@ def test_only_a_stated_sub_pixel_accuracy_means_exact(metadata, exact):
     ],
 )
 def test_the_companion_reads_the_stated_accuracy_from_gps_raw_int(fields, accuracy):
-    from companion.vehicle_state import gnss_accuracy_m
+    from companion.link.vehicle_state import gnss_accuracy_m
 
     assert gnss_accuracy_m(fields) == accuracy
 
 
 def test_flight_json_carries_the_stated_accuracy_only_when_there_is_one():
-    from companion.flight_metadata import gnss_metadata
+    from companion.log.metadata import gnss_metadata
 
     assert gnss_metadata(0.001) == {"gnss": {"sigma_m": 0.001, "source": "GPS_RAW_INT.h_acc"}}
     assert geotags_exact_in_log(gnss_metadata(0.001), gsd_m=0.0139)  # the simulator without noise

@@ -181,7 +181,7 @@ def test_unknown_architecture_lists_the_choices():
 
 
 def test_train_resume_and_export_round_trip(toy_fields, tmp_path):
-    from companion.perception import Segmenter
+    from companion.perception.segmenter import Segmenter
 
     out = tmp_path / "run"
     base = dict(
@@ -214,7 +214,7 @@ def test_train_resume_and_export_round_trip(toy_fields, tmp_path):
     checkpoint = torch.load(out / "best.pt", weights_only=False)
     model = build_model("unet-tiny")
     model.load_state_dict(checkpoint["model"])
-    from companion.perception import pad_to_multiple
+    from companion.perception.segmenter import pad_to_multiple
 
     padded, _ = pad_to_multiple(frame, 8)
     with torch.no_grad():
@@ -239,7 +239,7 @@ def test_cli_bad_input_exits_2_without_output(tmp_path, capsys):
 
 
 def test_temperature_fit_is_stored_and_applied(toy_fields, tmp_path):
-    from companion.perception import Segmenter
+    from companion.perception.segmenter import Segmenter
     from ground_tools.training.export import base_metadata, export_model_files
     from ground_tools.training.temperature import cut_frames, fit_model_temperature, store_temperature
 

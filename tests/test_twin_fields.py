@@ -239,7 +239,7 @@ def test_true_cover_is_the_vegetation_share_of_the_emulated_frame(twin):
 
     from mission.camera import CameraModel
     from mission.ground_truth import LabelCover
-    from sitl_bridge.camera import CameraPose, frame_matrix
+    from sitl_bridge.camera.emulator import CameraPose, frame_matrix
 
     cover = LabelCover.from_field_dir(twin)
     with rasterio.open(twin / "labels.tif") as src:
@@ -266,7 +266,7 @@ def test_true_cover_is_the_vegetation_share_of_the_emulated_frame(twin):
 
 
 def test_the_oracle_needs_a_field_with_labels(tmp_path, twin):
-    from companion.preflight import load_oracle_truth
+    from companion.flight.preflight import load_oracle_truth
 
     with pytest.raises(UserError, match="evaluation flights in the simulator only"):
         load_oracle_truth("oracle", None)
@@ -313,10 +313,10 @@ def test_fly_refuses_the_oracle_without_the_simulators_field(tmp_path, twin, arg
 
 
 def test_oracle_law_is_the_vegetation_term_on_true_cr(tmp_path):
-    from companion.g_law import KeyPoints, g1
-    from companion.law_config import LawConfig
-    from companion.law_file import load_law, save_law_config
-    from companion.speed_law import OracleLaw
+    from companion.law.config import LawConfig
+    from companion.law.file import load_law, save_law_config
+    from companion.law.g_law import KeyPoints, g1
+    from companion.law.speed_law import OracleLaw
 
     law = OracleLaw(nominal=4.0, q=1.0)
     assert law.G(0.0, 0.34) == 1.0 and law.G(0.40, 0.99) == -1.0  # cl does not matter

@@ -2,5 +2,5 @@
 
 `model` builds architectures by name, `data` reads field folders (ours and WeedMap's), `augment` holds the
 paper's augmentation recipe plus motion blur, `train` is the resumable loop, `export` writes ONNX plus the
-metadata the onboard `companion.perception.Segmenter` reads.
+metadata the onboard `companion.perception.segmenter.Segmenter` reads.
 """

@@ -57,7 +57,7 @@ def warp_crop(
     matrix[0, 2] += crop_px / 2.0 - center_xy[0]
     matrix[1, 2] += crop_px / 2.0 - center_xy[1]
     size = (crop_px, crop_px)
-    # bicubic, as the camera emulator renders a frame (sitl_bridge.camera.render_frame)
+    # bicubic, as the camera emulator renders a frame (sitl_bridge.camera.emulator.render_frame)
     crop = cv2.warpAffine(image, matrix, size, flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT_101)
     label_flags = cv2.INTER_LINEAR if labels.ndim == 3 else cv2.INTER_NEAREST
     crop_labels = cv2.warpAffine(labels, matrix, size, flags=label_flags, borderMode=cv2.BORDER_REFLECT_101)

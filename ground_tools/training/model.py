@@ -1,7 +1,7 @@
-"""The segmentation architectures training builds: the registry lives in `companion.architectures`, which the
+"""The segmentation architectures training builds: the registry lives in `companion.perception.architectures`, which the
 onboard torch backend shares (imports run companion <- ground_tools, never the other way)."""
 
-from companion.architectures import (
+from companion.perception.architectures import (
     ARCHITECTURES,
     CLASS_NAMES,
     DEFAULT_ARCHITECTURE,

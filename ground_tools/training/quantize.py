@@ -102,7 +102,7 @@ def quantize_model(
     source: str = "",
     min_agreement: float = MIN_LABEL_AGREEMENT,
 ) -> QuantizeResult:
-    """Write NAME.int8.xml/.bin beside the segmenter's NAME.onnx (`companion.perception.Segmenter`, loaded
+    """Write NAME.int8.xml/.bin beside the segmenter's NAME.onnx (`companion.perception.segmenter.Segmenter`, loaded
     by the caller, who thereby checks the model before the long work) and name it in NAME.json: the first
     of FP32_SCOPES whose int8 labels agree with fp32 on at least `min_agreement` of the calibration pixels.
     Raises UserError, writing nothing, where none does."""

@@ -87,7 +87,7 @@ def fit_model_temperature(
     blur_px: Sequence[float] = FIT_BLUR_PX,
     seed: int = 0,
 ) -> TemperatureFit:
-    from ground_tools.probability_calibration import (
+    from ground_tools.calibration.probabilities import (
         expected_calibration_error,
         fit_temperature,
         negative_log_likelihood,

@@ -1,6 +1,6 @@
 """`overfomo calibrate-law`: measure a model's confidence against motion blur on held-out fields and write
 the G-law's cl key points to a law file (DESIGN.md, "The key points assume a model whose confidence means
-something"). Arguments and output only: the work is ground_tools.law_calibration's.
+something"). Arguments and output only: the work is ground_tools.calibration.law's.
 """
 
 from __future__ import annotations
@@ -11,8 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ground_tools.calibration import DEFAULT_EXPECTATION_KNOTS, MAX_EXPECTATION_KNOTS
-from ground_tools.law_calibration import DEFAULT_MIN_CR
+from ground_tools.calibration.key_points import DEFAULT_EXPECTATION_KNOTS, MAX_EXPECTATION_KNOTS
+from ground_tools.calibration.law import DEFAULT_MIN_CR
 from mission.errors import UserError
 
 ORTHOMOSAIC = "orthomosaic.tif"
@@ -128,7 +128,7 @@ def register(subparsers) -> None:
 
 
 def _check_args(args: argparse.Namespace) -> list:
-    from companion.g_law import KeyPoints, check_smoothing_frames, check_speeds
+    from companion.law.g_law import KeyPoints, check_smoothing_frames, check_speeds
 
     check_speeds(args.nominal, args.q)
     check_smoothing_frames(args.smoothing_frames)
@@ -170,7 +170,7 @@ def _check_args(args: argparse.Namespace) -> list:
 
 
 def format_report(sweep, key_points, *, nominal: float, q: float, conditioned=None) -> str:
-    from ground_tools.calibration import band_edge_g
+    from ground_tools.calibration.key_points import band_edge_g
 
     if conditioned is None:
         lines = ["speed m/s  blur px  mean cl  cl std  mean cr"]
@@ -221,10 +221,10 @@ def format_report(sweep, key_points, *, nominal: float, q: float, conditioned=No
 
 def run(args: argparse.Namespace) -> int:
     fields = _check_args(args)
-    from companion.law_config import CR_CONDITIONED_KIND, LawConfig
-    from companion.law_file import save_law_config
-    from companion.perception import load_segmenter
-    from ground_tools.law_calibration import (
+    from companion.law.config import CR_CONDITIONED_KIND, LawConfig
+    from companion.law.file import save_law_config
+    from companion.perception.segmenter import load_segmenter
+    from ground_tools.calibration.law import (
         blur_length_model,
         calibrate,
         calibrate_cr_conditioned,

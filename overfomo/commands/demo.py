@@ -56,7 +56,7 @@ def register(subparsers) -> None:
 
 
 def comparison_lines(rows: list[dict]) -> list[str]:
-    from ground_tools.report import fmt, markdown_table
+    from ground_tools.report.document import fmt, markdown_table
 
     header = ["method", "IoU crop", "IoU weed", "flight time (s)", "coverage", "mean SSIM"]
     table = [

@@ -156,7 +156,7 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ground_tools.report import markdown_table
+    from ground_tools.report.document import markdown_table
     from overfomo.evaluation.processes import StageError
     from overfomo.evaluation.report import summary_table
     from overfomo.evaluation.runner import run_evaluation

@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from companion.perception import BACKENDS
+from companion.perception.segmenter import BACKENDS
 
 DESCRIPTION = """\
 Fly a survey with adaptive speed. Connects to the autopilot through MAVSDK, waits for a position fix and
@@ -181,9 +181,9 @@ def register(subparsers) -> None:
 def run(args) -> int:
     import asyncio
 
-    from companion.app import FlyConfig, fly
-    from companion.flight_display import FlightDisplay
-    from companion.guards import GuardConfig
+    from companion.flight.app import FlyConfig, fly
+    from companion.flight.guards import GuardConfig
+    from companion.log.display import FlightDisplay
 
     guards = GuardConfig(  # bad values: a one-line UserError, before anything opens
         on_stall=args.on_stall,

@@ -1,5 +1,5 @@
 """`overfomo frame-iou`: score simulated flights frame by frame against the truth under each frame, and bin
-the scores by motion-blur length (ground_tools.frame_scores)."""
+the scores by motion-blur length (ground_tools.scoring.frame_scores)."""
 
 from __future__ import annotations
 
@@ -104,7 +104,7 @@ def flights_of(source: Path, field: Path | None) -> list[FlightSource]:
 def bridge_blur(log: Path):
     """How the bridge blurred a log's frames, from the `overfomo sitl` command line that starts sitl.log
     beside the log (an evaluation flight); the bridge's default (blurred, the paper's law) without one."""
-    from ground_tools.frame_scores import BlurSetting
+    from ground_tools.scoring.frame_scores import BlurSetting
     from overfomo.cli import build_parser
 
     path = log.parent / SITL_LOG
@@ -145,9 +145,11 @@ def blur_note(name: str, setting) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from companion.flight_log import read_flight_log
-    from companion.perception import load_segmenter
-    from ground_tools.frame_scores import (
+    from companion.log.flight_log import read_flight_log
+    from companion.perception.segmenter import load_segmenter
+    from ground_tools.frames import camera_of_log
+    from ground_tools.report.document import fmt
+    from ground_tools.scoring.frame_scores import (
         DEFAULT_MIN_CR,
         FieldTruth,
         bin_by_blur,
@@ -155,9 +157,7 @@ def run(args: argparse.Namespace) -> int:
         survey_frames,
         write_outputs,
     )
-    from ground_tools.frames import camera_of_log
-    from ground_tools.report import fmt
-    from ground_tools.score import check_model_exists, scoring_backend
+    from ground_tools.scoring.score import check_model_exists, scoring_backend
     from overfomo.progress import TqdmProgress
 
     if args.every < 1:

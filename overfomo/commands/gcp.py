@@ -42,7 +42,7 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ground_tools.gcp import format_gcp_list, gcps_from_truth
+    from ground_tools.stitching.gcp import format_gcp_list, gcps_from_truth
     from mission.files import write_bytes_atomic
     from overfomo.commands._args import non_negative_number
 

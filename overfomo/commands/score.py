@@ -37,8 +37,8 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ground_tools.report import fmt
-    from ground_tools.score import ScoreRun, run_score
+    from ground_tools.report.document import fmt
+    from ground_tools.scoring.score import ScoreRun, run_score
     from overfomo.progress import TqdmProgress
 
     if not args.source.exists():

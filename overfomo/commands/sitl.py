@@ -171,8 +171,8 @@ def run(args: argparse.Namespace) -> int:
     from mission.camera import CameraModel
     from sitl_bridge.bridge import Bridge, BridgeConfig
     from sitl_bridge.clock import ClockMode
-    from sitl_bridge.faults import parse_fault
-    from sitl_bridge.px4_profile import parse_px4_version
+    from sitl_bridge.vehicle.faults import parse_fault
+    from sitl_bridge.vehicle.px4_profile import parse_px4_version
 
     px4 = parse_px4_version(args.px4)
     faults = tuple(parse_fault(spec) for spec in args.fault)

@@ -65,9 +65,9 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ground_tools.gcp import read_gcp_list
-    from ground_tools.geotiff import write_mosaic
-    from ground_tools.stitch import stitch_log
+    from ground_tools.stitching.gcp import read_gcp_list
+    from ground_tools.stitching.geotiff import write_mosaic
+    from ground_tools.stitching.stitch import stitch_log
     from overfomo.commands._args import positive_number
     from overfomo.progress import TqdmProgress
 

@@ -327,7 +327,7 @@ def _held_out_rasters(args, option: str) -> list:
 
 
 def _quantize(args, command: str) -> int:
-    from companion.perception import Segmenter
+    from companion.perception.segmenter import Segmenter
     from ground_tools.training.quantize import quantize_model
     from ground_tools.training.temperature import cut_frames
 
@@ -343,7 +343,7 @@ def _quantize(args, command: str) -> int:
 
 
 def _fit_temperature(args, command: str) -> int:
-    from companion.perception import Segmenter
+    from companion.perception.segmenter import Segmenter
     from ground_tools.training.temperature import cut_frames, fit_model_temperature, store_temperature
 
     # the temperature is fitted on the fp32 reference logits, whichever backend flies

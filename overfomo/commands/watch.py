@@ -40,7 +40,7 @@ def register(subparsers) -> None:
 def run(args) -> int:
     import asyncio
 
-    from companion.live_view import check_flight_log_folder, parse_listen, serve_flight_log
+    from companion.live.view import check_flight_log_folder, parse_listen, serve_flight_log
 
     config = parse_listen(args.listen, token=args.token)
     folder = check_flight_log_folder(args.log)

@@ -16,7 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ground_tools.score import RESULT_FILE
+from ground_tools.scoring.score import RESULT_FILE
 from overfomo.evaluation.specs import FlightSpec
 
 

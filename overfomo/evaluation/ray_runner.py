@@ -144,8 +144,8 @@ def fly_one(
             "the same path (docs/ground_tools.md)",
         )
     if segmenter is None:
-        from companion.perception import load_segmenter
-        from ground_tools.score import scoring_backend
+        from companion.perception.segmenter import load_segmenter
+        from ground_tools.scoring.score import scoring_backend
 
         segmenter = load_segmenter(config.model, scoring_backend())
     ctx = EvalContext(config=config, paths=EvalPaths(config.out), fields=fields, fly=fly, segmenter=segmenter)

@@ -1,6 +1,6 @@
 """The evaluation's summary: the table per speed and method, the plain comparison with STC-PA, the paired
 differences over the fields with bootstrap intervals, the paper's figures and report.md / report.html (drawn
-by ground_tools.evaluation_figures and ground_tools.report). `report_from_results` redraws all of it from
+by ground_tools.report.evaluation_figures and ground_tools.report.document). `report_from_results` redraws all of it from
 OUT/results.json without flying."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ground_tools.report import fmt
+from ground_tools.report.document import fmt
 from mission.errors import UserError
 from overfomo.evaluation.paths import EvalPaths
 from overfomo.evaluation.specs import METHODS, EvalConfig, FlightSpec
@@ -218,7 +218,8 @@ def paired_table(differences: list[PairedDifference]) -> tuple[list[str], list[l
 def write_evaluation_report(
     config: EvalConfig, paths: EvalPaths, fields: dict[str, Path], results: list[FlightResult]
 ) -> Path:
-    from ground_tools.evaluation_figures import (
+    from ground_tools.report.document import ReportSection, write_report
+    from ground_tools.report.evaluation_figures import (
         plot_flight_time,
         plot_iou_vs_speed,
         plot_pareto,
@@ -226,7 +227,6 @@ def write_evaluation_report(
         plot_ssim_comparison,
         plot_ssim_histograms,
     )
-    from ground_tools.report import ReportSection, write_report
 
     rows = [result.row() for result in results]
     ok_rows = [r for r in rows if r["status"] == "ok"]
@@ -400,10 +400,10 @@ def _comparison_views(
 ):
     """The SSIM maps and paths of every method for one field at the paper's comparison speed, drawn from the
     maps the scoring stage kept; a flight scored before they were kept has its mosaic scored again."""
-    from companion.flight_log import read_flight_log
-    from ground_tools.evaluation_figures import FlightView
+    from companion.log.flight_log import read_flight_log
     from ground_tools.frames import mission_frames
-    from ground_tools.scoring import DISPLAY_MAPS_FILE
+    from ground_tools.report.evaluation_figures import FlightView
+    from ground_tools.scoring.mosaic_score import DISPLAY_MAPS_FILE
 
     candidates = [r.spec for r in results if r.ok and not r.spec.ideal]
     if not candidates:
@@ -441,9 +441,14 @@ def _comparison_views(
 def _flight_maps(spec: FlightSpec, paths: EvalPaths, fields: dict[str, Path], *, kept: bool):
     """(DisplayMaps, score summary) of a scored flight: the ones its scoring kept, else its mosaic scored
     again (segmenting nothing); None when neither is possible (no mosaic, or no field folder here)."""
-    from ground_tools.geotiff import read_mosaic
-    from ground_tools.score_grid import load_field_rasters
-    from ground_tools.scoring import DISPLAY_MAPS_FILE, display_maps, read_display_maps, score_mosaic
+    from ground_tools.scoring.grid import load_field_rasters
+    from ground_tools.scoring.mosaic_score import (
+        DISPLAY_MAPS_FILE,
+        display_maps,
+        read_display_maps,
+        score_mosaic,
+    )
+    from ground_tools.stitching.geotiff import read_mosaic
 
     if kept:
         try:

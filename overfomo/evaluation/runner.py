@@ -10,7 +10,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 
-from ground_tools.tiled_segmentation import SegmenterLike
+from ground_tools.scoring.tiled_segmentation import SegmenterLike
 from mission.errors import UserError
 from mission.files import atomic_path, write_json_atomic
 from mission.progress import ProgressCallback, no_progress
@@ -84,8 +84,8 @@ def _run_evaluation(
     done = [s for s in specs if paths.result(s).is_file()]
     pending = [s for s in specs if not paths.result(s).is_file()]
     if pending and segmenter is None and config.ray is None:  # a Ray task loads its own
-        from companion.perception import load_segmenter
-        from ground_tools.score import scoring_backend
+        from companion.perception.segmenter import load_segmenter
+        from ground_tools.scoring.score import scoring_backend
 
         segmenter = load_segmenter(config.model, scoring_backend())
     ctx = EvalContext(config=config, paths=paths, fields=fields, fly=fly or fly_in_sitl, segmenter=segmenter)

@@ -8,7 +8,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from companion.law_file import LAW_PRESETS
+from companion.law.file import LAW_PRESETS
 from mission.errors import UserError
 from mission.fields import WEEDMAP_FIELDS
 

@@ -12,8 +12,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ground_tools.score import ScoreRun, run_score
-from ground_tools.tiled_segmentation import SegmenterLike
+from ground_tools.scoring.score import ScoreRun, run_score
+from ground_tools.scoring.tiled_segmentation import SegmenterLike
 from mission.progress import ProgressCallback, no_progress
 from overfomo.evaluation.paths import EvalPaths
 from overfomo.evaluation.processes import PortAllocator, SitlFlight, StageError, overfomo_command, run_child
@@ -269,7 +269,7 @@ def flight_stage(spec: FlightSpec, ctx: EvalContext) -> FlightResult:
         raise KeyboardInterrupt
     gcps = None
     if ctx.config.gcp_markers:
-        from ground_tools.gcp import format_gcp_list, gcps_from_truth
+        from ground_tools.stitching.gcp import format_gcp_list, gcps_from_truth
         from mission.files import write_bytes_atomic
 
         gcps = gcps_from_truth(log_dir, markers=ctx.config.gcp_markers, seed=gnss_seed(spec.field))

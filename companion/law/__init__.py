@@ -1,0 +1,1 @@
+"""The speed law, pure: the G-law, the laws with their state, law files, and the speed decisions."""

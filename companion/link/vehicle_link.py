@@ -1,0 +1,425 @@
+"""The link to the autopilot, through MAVSDK (PyPI `mavsdk` >= 4, the native binding).
+
+`VehicleLink` connects, keeps a `VehicleState` (companion.link.vehicle_state) current from telemetry watchers
+(flight mode, armed, in air, mission progress, home, connection, the autopilot's
+system status, battery, STATUSTEXTs), records timestamped positions for geotagging (GLOBAL_POSITION_INT
+through MavlinkDirect, which keeps the message's `time_boot_ms`; companion.link.geotag), and sends commands.
+Every wait is bounded; every refusal comes back as a `CommandFailed` naming the call and MAVSDK's result,
+never as a traceback. MAVSDK keeps the connection: when an autopilot reboots or a link comes back, its
+heartbeats restore the same System, and the watchers here carry on; `VehicleState.connected` and the
+`link_lost` / `link_back` events say what happened.
+
+Mission conversion and the verified upload live in companion.link.mission_transfer.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import logging
+import time
+from collections.abc import AsyncIterator, Callable
+from dataclasses import dataclass
+
+from companion.link.geotag import Geotag, PositionHistory, VehicleClock, parse_global_position_int
+from companion.link.mavsdk_native import CommandFailed, NativeCalls, route_mavsdk_logs, settle
+from companion.link.vehicle_state import VehicleState
+from mission.errors import UnreachableError, UserError
+
+log = logging.getLogger(__name__)
+
+
+class LinkError(UserError):
+    """No fix, a mission the vehicle will not take, a connection URL MAVSDK refuses: the flight cannot start."""
+
+
+@dataclass(kw_only=True)
+class LinkConfig:
+    url: str = "udpin://0.0.0.0:14540"
+    connect_timeout_s: float = 10.0
+    ready_timeout_s: float = 30.0
+    command_timeout_s: float = 5.0
+    mission_timeout_s: float = 20.0  # per transfer (upload or download), tried up to 4 times
+    position_rate_hz: float = 20.0  # geotags and the frame watchdog's clock
+
+
+# What MAVSDK's add_any_connection takes (udp:// and tcp:// are its deprecated spellings).
+CONNECTION_SCHEMES = (
+    "udpin",
+    "udpout",
+    "udp",
+    "tcpin",
+    "tcpout",
+    "tcp",
+    "serial",
+    "serial_flowcontrol",
+    "raw",
+)
+CONNECTION_FORMS = (
+    "udpin://0.0.0.0:14540, udpout://HOST:PORT, tcpout://HOST:PORT, serial:///dev/ttyACM0:921600"
+)
+
+
+def check_connection_url(url: str) -> None:
+    """A LinkError for a URL MAVSDK would refuse by scheme (it also prints its own line to stderr then)."""
+    scheme, sep, rest = url.partition("://")
+    if not sep or scheme.lower() not in CONNECTION_SCHEMES or (not rest and scheme.lower() != "raw"):
+        raise LinkError(f"cannot open MAVLink connection {url!r}: unknown form (forms: {CONNECTION_FORMS})")
+
+
+class VehicleLink:
+    """One autopilot over MAVSDK. Use `async with VehicleLink(config, on_event) as link:`."""
+
+    def __init__(self, config: LinkConfig, on_event: Callable[[str, str], None] | None = None):
+        self.config = config
+        self.state = VehicleState()
+        self.positions = PositionHistory()
+        self.clock = VehicleClock()
+        self._on_event = on_event or (lambda kind, message: None)
+        self._native = NativeCalls()
+        self._mavsdk = None
+        self._system = None
+        self._plugins: dict = {}
+        self._tasks: list[asyncio.Task] = []
+
+    async def __aenter__(self) -> VehicleLink:
+        await self.connect()
+        return self
+
+    async def __aexit__(self, *exc) -> None:
+        await self.close()
+
+    # -- connection ------------------------------------------------------------------------------------------
+
+    async def connect(self) -> None:
+        from mavsdk import ComponentType, Configuration, Mavsdk
+        from mavsdk.plugins.action import Action
+        from mavsdk.plugins.mavlink_direct import MavlinkDirect
+        from mavsdk.plugins.mission_raw import MissionRaw
+        from mavsdk.plugins.param import Param
+        from mavsdk.plugins.telemetry import Telemetry
+
+        url = self.config.url
+        check_connection_url(url)
+        route_mavsdk_logs()
+        self._mavsdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
+        try:
+            await self._native.blocking(
+                self._mavsdk.add_any_connection_with_handle, url, timeout_s=self.config.connect_timeout_s
+            )
+        except (ConnectionError, OSError, TimeoutError) as exc:
+            await self.close()
+            raise UnreachableError(
+                f"cannot open MAVLink connection {url!r}: {exc or 'timed out'} (forms: {CONNECTION_FORMS})"
+            ) from None
+        system = await self._first_autopilot(self.config.connect_timeout_s)
+        if system is None:
+            await self.close()
+            raise UnreachableError(
+                f"no autopilot heard on {url} within {self.config.connect_timeout_s:.0f} s; "
+                f"is the vehicle (or `overfomo sitl`) running and sending to this address?"
+            )
+        self._system = system
+        self.state.connected = True
+        self._plugins = {
+            "action": Action(system),
+            "telemetry": Telemetry(system),
+            "mission": MissionRaw(system),
+            "direct": MavlinkDirect(system),
+            "param": Param(system),
+        }
+        telemetry, mission = self._plugins["telemetry"], self._plugins["mission"]
+        self._watch(self._watch_connection(), "connection")
+        self._watch(self._watch_positions(), "positions")
+        self._watch(self._watch_direct("MISSION_ITEM_REACHED", self.state.on_item_reached), "item-reached")
+        self._watch(self._watch_direct("MISSION_CURRENT", self.state.on_mission_current), "mission-current")
+        self._watch(self._watch_direct("GPS_RAW_INT", self.state.on_gps_raw), "gps-raw")
+        self._watch(self._watch_direct("HEARTBEAT", self.state.on_heartbeat), "heartbeat")
+        self._watch(self._watch_direct("BATTERY_STATUS", self.state.on_battery_status), "battery")
+        for name, subscription, handler in (
+            ("flight-mode", "flight_mode", self.state.on_mode),
+            ("armed", "armed", self.state.on_armed),
+            ("in-air", "in_air", self.state.on_in_air),
+            ("home", "home", self.state.on_home),
+            ("health", "health", self.state.on_health),
+            ("statustext", "status_text", self._on_status_text),
+        ):
+            self._watch(
+                self._watch_stream(
+                    self._native.stream(
+                        getattr(telemetry, f"subscribe_{subscription}"),
+                        getattr(telemetry, f"unsubscribe_{subscription}"),
+                    ),
+                    handler,
+                ),
+                name,
+            )
+        self._watch(
+            self._watch_stream(
+                self._native.stream(mission.subscribe_mission_progress, mission.unsubscribe_mission_progress),
+                self.state.on_progress,
+            ),
+            "progress",
+        )
+        await self._request_rates()
+
+    async def _first_autopilot(self, timeout_s: float):
+        """The first autopilot heard within timeout_s, or None; the wait ends if this task is cancelled."""
+        loop = asyncio.get_running_loop()
+        fut = loop.create_future()
+        handle = self._mavsdk.first_autopilot_async(
+            timeout_s, lambda system: loop.call_soon_threadsafe(settle, fut, system)
+        )
+        try:
+            return await asyncio.wait_for(fut, timeout_s + 2.0)
+        except TimeoutError:
+            return None
+        finally:
+            self._mavsdk.cancel_first_autopilot(handle)
+
+    async def _request_rates(self) -> None:
+        telemetry = self._plugins["telemetry"]
+        for name, rate in (
+            ("set_rate_position", self.config.position_rate_hz),
+            ("set_rate_in_air", 2.0),
+            ("set_rate_home", 2.0),
+        ):
+            try:
+                await self._native.command(
+                    telemetry, name, float(rate), timeout_s=self.config.command_timeout_s
+                )
+            except CommandFailed as exc:  # a rate the vehicle will not set is not fatal
+                log.debug("%s refused: %s", name, exc)
+
+    def _watch(self, coro, name: str) -> None:
+        self._tasks.append(asyncio.create_task(coro, name=f"link-{name}"))
+
+    async def _watch_stream(self, stream, handler) -> None:
+        try:
+            async for value in stream:
+                handler(value)
+                self.state.touch()
+        finally:
+            await stream.aclose()
+
+    async def _watch_connection(self) -> None:
+        stream = self._native.stream(
+            self._system.subscribe_is_connected, self._system.unsubscribe_is_connected
+        )
+        try:
+            async for connected in stream:
+                if connected == self.state.connected:
+                    continue
+                self.state.connected = connected
+                self._on_event(
+                    "link_back" if connected else "link_lost",
+                    "autopilot link restored" if connected else "autopilot link lost; waiting for it",
+                )
+                self.state.touch()
+        finally:
+            await stream.aclose()
+
+    def _direct_stream(self, name: str) -> AsyncIterator:
+        direct = self._plugins["direct"]
+        return self._native.stream(direct.subscribe_message, direct.unsubscribe_message, name)
+
+    async def _watch_positions(self) -> None:
+        stream = self._direct_stream("GLOBAL_POSITION_INT")
+        try:
+            async for message in stream:
+                received = time.monotonic()
+                try:
+                    sample = parse_global_position_int(json.loads(message.fields_json), received)
+                except (KeyError, ValueError, TypeError) as exc:
+                    log.debug("unusable GLOBAL_POSITION_INT: %s", exc)
+                    continue
+                latest = self.positions.latest
+                if latest is not None and sample.t < latest.t - 5.0:
+                    self.state.reboots += 1
+                    self._on_event(
+                        "vehicle_rebooted",
+                        f"vehicle clock went back from {latest.t:.1f} s to "
+                        f"{sample.t:.1f} s: the autopilot restarted",
+                    )
+                self.positions.add(sample)
+                self.clock.observe(sample.t, received)
+                self.state.touch()
+        finally:
+            await stream.aclose()
+
+    async def _watch_direct(self, name: str, handler) -> None:
+        stream = self._direct_stream(name)
+        try:
+            async for message in stream:
+                try:
+                    handler(json.loads(message.fields_json))
+                except (KeyError, ValueError, TypeError) as exc:
+                    log.debug("unusable %s: %s", name, exc)
+                    continue
+                self.state.touch()
+        finally:
+            await stream.aclose()
+
+    def _on_status_text(self, status) -> None:
+        # What the autopilot says (arming refused, failsafes, mission events) belongs in the flight log.
+        kind = getattr(getattr(status, "type", None), "name", "INFO")
+        self._on_event("vehicle", f"vehicle {kind.lower()}: {status.text}")
+        self.state.on_status_text(str(status.text))
+
+    @property
+    def vehicle_time(self) -> float | None:
+        """The vehicle's time since boot as last reported (None before the first position)."""
+        latest = self.positions.latest
+        return None if latest is None else latest.t
+
+    async def wait_until(self, predicate: Callable[[VehicleState], bool], timeout_s: float) -> bool:
+        """Wait, bounded, until the state satisfies predicate; False on timeout."""
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + timeout_s
+        while not predicate(self.state):
+            remaining = deadline - loop.time()
+            if remaining <= 0:
+                return False
+            await self.state.next_change(min(remaining, 0.5))
+        return True
+
+    async def position_at(self, t: float, wait_s: float = 0.25) -> Geotag:
+        """The geotag for vehicle time t. When telemetry has not reached t yet, wait up to wait_s for it (a
+        lockstep simulator sends the pose of each frame right after the frame)."""
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + wait_s
+        while True:
+            latest = self.positions.latest
+            # time_boot_ms counts whole milliseconds, truncated: the sample of instant t may read up to 1 ms
+            # early (waiting for a later one waits out wait_s in lockstep, where none comes before the ack).
+            if latest is not None and latest.t >= t - 1e-3 - 1e-6:
+                break
+            remaining = deadline - loop.time()
+            if remaining <= 0:
+                break
+            await self.state.next_change(remaining)
+        return self.positions.at(t)
+
+    async def wait_ready(self) -> tuple[float, float, float]:
+        """A global position fix, a home position and positions flowing; returns home (lat, lon, abs alt)."""
+        ready = await self.wait_until(
+            lambda s: s.global_position_ok and s.home is not None and len(self.positions) > 0,
+            self.config.ready_timeout_s,
+        )
+        if not ready:
+            missing = [
+                what
+                for what, ok in (
+                    ("a global position fix", self.state.global_position_ok),
+                    ("a home position", self.state.home is not None),
+                    ("position telemetry", len(self.positions) > 0),
+                )
+                if not ok
+            ]
+            raise LinkError(
+                f"the vehicle reported no {' and no '.join(missing)} within "
+                f"{self.config.ready_timeout_s:.0f} s; check its GPS and telemetry"
+            )
+        return self.state.home
+
+    # -- commands --------------------------------------------------------------------------------------------
+
+    async def _action(self, name: str, *args) -> None:
+        await self._native.command(
+            self._plugins["action"], name, *args, timeout_s=self.config.command_timeout_s
+        )
+
+    async def set_speed(self, speed_mps: float) -> float:
+        """DO_CHANGE_SPEED (ground speed); returns seconds until the autopilot's ack."""
+        started = time.monotonic()
+        await self._action("set_current_speed", float(speed_mps))
+        return time.monotonic() - started
+
+    async def arm(self) -> None:
+        await self._action("arm")
+
+    async def takeoff(self) -> None:
+        await self._action("takeoff")
+
+    async def set_takeoff_altitude(self, altitude_m: float) -> None:
+        await self._action("set_takeoff_altitude", float(altitude_m))
+
+    async def return_to_launch(self) -> None:
+        await self._action("return_to_launch")
+
+    async def hold(self) -> None:
+        await self._action("hold")
+
+    async def land(self) -> None:
+        await self._action("land")
+
+    async def start_mission(self) -> None:
+        await self._native.command(
+            self._plugins["mission"], "start_mission", timeout_s=self.config.command_timeout_s
+        )
+        # Accepted means the vehicle is in AUTO.MISSION now; the next heartbeat (1 Hz, maybe lost) will say so
+        # again, but adaptation need not wait for it.
+        self.state.mode = "MISSION"
+        self.state.touch()
+
+    async def set_current_mission_item(self, index: int) -> None:
+        await self._native.command(
+            self._plugins["mission"],
+            "set_current_mission_item",
+            int(index),
+            timeout_s=self.config.command_timeout_s,
+        )
+
+    async def upload_mission(self, raw_items: list) -> None:
+        await self._native.command(
+            self._plugins["mission"], "upload_mission", raw_items, timeout_s=self.config.mission_timeout_s
+        )
+
+    async def download_mission(self) -> list:
+        return (
+            await self._native.command(
+                self._plugins["mission"], "download_mission", timeout_s=self.config.mission_timeout_s
+            )
+            or []
+        )
+
+    async def cancel_mission_upload(self) -> None:
+        from mavsdk.plugins.mission_raw.mission_raw import MissionRawError
+
+        try:
+            await self._native.blocking(
+                self._plugins["mission"].cancel_mission_upload, timeout_s=self.config.command_timeout_s
+            )
+        except MissionRawError as exc:  # MAVSDK answers ERROR when no upload of its own is in flight
+            raise CommandFailed("cancel_mission_upload()", str(exc)) from exc
+
+    async def speed_limit(self) -> float | None:
+        """The vehicle's top horizontal speed, if it answers within a second or so: PX4's MPC_XY_VEL_MAX
+        (m/s) or ArduPilot's WPNAV_SPEED (cm/s)."""
+        param = self._plugins["param"]
+        for name, scale in (("MPC_XY_VEL_MAX", 1.0), ("WPNAV_SPEED", 0.01)):
+            try:
+                value = await self._native.blocking(param.get_param_float, name, timeout_s=1.5)
+            except Exception:  # noqa: BLE001 - an unknown parameter or no answer: no limit from it
+                continue
+            if value and value > 0:
+                return float(value) * scale
+        return None
+
+    async def close(self) -> None:
+        tasks, self._tasks = self._tasks, []
+        for task in tasks:
+            task.cancel()
+        if tasks:
+            await asyncio.wait(tasks, timeout=2.0)
+        plugins, self._plugins = self._plugins, {}
+        for plugin in plugins.values():
+            try:
+                plugin.destroy()
+            except Exception as exc:  # noqa: BLE001 - tearing down: what is left goes with the instance
+                log.debug("plugin destroy: %s", exc)
+        if self._mavsdk is not None:
+            mavsdk, self._mavsdk = self._mavsdk, None
+            mavsdk.destroy()
+        self._native.close()
+        self.state.connected = False

@@ -1,0 +1,1 @@
+"""The flight log: its folder (written and read), flight.json's metadata, and the terminal display."""

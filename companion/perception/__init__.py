@@ -1,0 +1,1 @@
+"""Perception: the segmentation model, its runtimes and architectures, and a frame's cr and cl."""

@@ -1,0 +1,1 @@
+"""Frame registration: the geotags corrected by matching the frames to each other."""

@@ -1,0 +1,1 @@
+"""The reports: Markdown / HTML documents and their figures."""

@@ -1,0 +1,1 @@
+"""The camera: frames cut from the field's orthomosaic, and the stream server that sends them."""

@@ -1,0 +1,1 @@
+"""The simulated vehicle as PX4's modules: commander, navigator, modes, dynamics, params. No sockets."""
