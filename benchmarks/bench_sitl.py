@@ -74,7 +74,7 @@ def write_mosaic_field(folder: Path, size_m=(40.0, 60.0), gsd_m=0.01) -> Path:
 
 
 def lawnmower(vehicle, *, length=50.0, lanes=6, spacing=2.67, speed=5.0):
-    from sitl_bridge.protocol.mission import MissionItem
+    from sitl_bridge.vehicle.mission_item import MissionItem
 
     items = [MissionItem(seq=0, frame=2, command=178, param1=1, param2=speed, param3=-1)]
     for lane in range(lanes):

@@ -23,9 +23,12 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from ground_tools.training.batches import grid_tiles
+from ground_tools.training.checkpoints import load_initial_weights
 from ground_tools.training.data import load_sources
 from ground_tools.training.model import CLASS_NAMES, DEFAULT_ARCHITECTURE, build_model
-from ground_tools.training.train import confusion_counts, grid_tiles, load_initial_weights, to_input_tensor
+from ground_tools.training.tensors import to_input_tensor
+from ground_tools.training.validation import confusion_counts
 from mission.motion_blur import motion_blur
 
 TILE_PX = 256

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from cli_fixtures import run_cli
 
-from overfomo.evaluation.report import bootstrap_mean_interval, paired_differences, report_from_results
+from overfomo.evaluation.comparison import bootstrap_mean_interval, paired_differences
+from overfomo.evaluation.report import report_from_results
 
 FIELDS = [f"weedmap-00{i}" for i in range(5)]
 
@@ -265,7 +266,7 @@ def test_the_report_draws_the_comparison_from_the_kept_maps_and_scores_no_mosaic
     monkeypatch.setattr(scoring, "score_mosaic", counting_score_mosaic)
     figures = ("ssim_comparison.png", "paths.png")
     segmenter.calls = 0
-    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report"):
+    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report_figures"):
         report_from_results(out)
     assert rescored == [] and segmenter.calls == 0
     assert not [r for r in caplog.records if scoring.DISPLAY_MAPS_FILE in r.getMessage()]
@@ -274,7 +275,7 @@ def test_the_report_draws_the_comparison_from_the_kept_maps_and_scores_no_mosaic
     # An older run folder, without the kept maps: the mosaic is scored again (not segmented), and logged.
     next(paths.out.glob(f"flights/*/*/score/{scoring.DISPLAY_MAPS_FILE}")).unlink()
     caplog.clear()
-    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report"):
+    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report_figures"):
         report_from_results(out)
     assert rescored == [None]
     assert len([r for r in caplog.records if scoring.DISPLAY_MAPS_FILE in r.getMessage()]) == 1

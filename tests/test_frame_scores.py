@@ -11,16 +11,8 @@ from cli_fixtures import run_cli
 from ground_fixtures import copy_field, write_flight
 
 from companion.log.flight_log import read_flight_log
-from ground_tools.scoring.frame_scores import (
-    BlurSetting,
-    FieldTruth,
-    FrameScore,
-    bin_by_blur,
-    by_flight,
-    csv_text,
-    score_flight,
-    survey_frames,
-)
+from ground_tools.scoring.frame_scores import BlurSetting, FieldTruth, FrameScore, score_flight, survey_frames
+from ground_tools.scoring.frame_summary import bin_by_blur, by_flight, csv_text
 from mission.camera import CameraModel
 from sitl_bridge.camera.emulator import CameraEmulator, frame_blur_px
 

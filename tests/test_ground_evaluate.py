@@ -211,7 +211,7 @@ def test_the_oracle_needs_labels_and_flies_with_the_field(tmp_path):
 
 
 def test_the_report_sets_the_oracle_beside_the_others():
-    from overfomo.evaluation.report import comparison_notes, summary_table
+    from overfomo.evaluation.comparison import comparison_notes, summary_table
 
     def row(method, speed, iou_crop, iou_weed, time_s, ideal=False):
         return {

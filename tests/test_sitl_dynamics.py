@@ -9,10 +9,10 @@ import math
 import pytest
 
 from sitl_bridge.dialect import mavlink
-from sitl_bridge.protocol.mission import MissionItem
 from sitl_bridge.vehicle.dynamics import Environment, Limits, PhysicalState, Setpoint, corner_speed, step
 from sitl_bridge.vehicle.events import Disarmed, ItemReached, Landed, Text
 from sitl_bridge.vehicle.flight_mode import FlightMode
+from sitl_bridge.vehicle.mission_item import MissionItem
 from sitl_bridge.vehicle.params import ParamStore
 from sitl_bridge.vehicle.sim_vehicle import SimVehicle, VehicleConfig
 

@@ -8,7 +8,7 @@ import math
 import pytest
 
 from sitl_bridge.dialect import mavlink
-from sitl_bridge.protocol.mission import MissionItem, MissionTransfer
+from sitl_bridge.protocol.mission import MissionTransfer
 from sitl_bridge.protocol.telemetry import Telemetry
 from sitl_bridge.vehicle.dynamics import (
     Environment,
@@ -21,6 +21,7 @@ from sitl_bridge.vehicle.dynamics import (
 from sitl_bridge.vehicle.events import ItemReached, ModeChanged, Text
 from sitl_bridge.vehicle.faults import Fault, FaultSchedule, parse_fault
 from sitl_bridge.vehicle.flight_mode import FlightMode
+from sitl_bridge.vehicle.mission_item import MissionItem
 from sitl_bridge.vehicle.params import ParamStore
 from sitl_bridge.vehicle.px4_profile import PROFILES, parse_px4_version
 from sitl_bridge.vehicle.sim_vehicle import SimVehicle, VehicleConfig

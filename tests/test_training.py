@@ -13,18 +13,13 @@ torch = pytest.importorskip("torch")
 cv2 = pytest.importorskip("cv2")
 
 from ground_tools.training.augment import AugmentConfig, sample_crop  # noqa: E402
+from ground_tools.training.batches import sample_batch, split_rasters  # noqa: E402
+from ground_tools.training.config import TrainConfig  # noqa: E402
 from ground_tools.training.data import colour_labels_to_classes, load_sources  # noqa: E402
 from ground_tools.training.model import build_model  # noqa: E402
-from ground_tools.training.train import (  # noqa: E402
-    TrainConfig,
-    confusion_counts,
-    iou_from_confusion,
-    sample_batch,
-    split_rasters,
-    to_input_tensor,
-    train,
-    training_loss,
-)
+from ground_tools.training.tensors import to_input_tensor  # noqa: E402
+from ground_tools.training.train import train, training_loss  # noqa: E402
+from ground_tools.training.validation import confusion_counts, iou_from_confusion  # noqa: E402
 from mission.errors import UserError  # noqa: E402
 from overfomo.cli import main  # noqa: E402
 
@@ -296,8 +291,8 @@ def test_init_from_starts_a_new_run_from_given_weights(toy_fields, tmp_path):
 
 def test_fp16_weights_load_into_the_fp32_model_and_fine_tune(toy_fields, tmp_path):
     """NAME.pt is stored in fp16 (half the repository's bytes); --init-from casts it back to fp32."""
+    from ground_tools.training.checkpoints import load_initial_weights
     from ground_tools.training.export import base_metadata, export_model_files
-    from ground_tools.training.train import load_initial_weights
 
     torch.manual_seed(3)
     source = build_model("unet-tiny")
@@ -402,7 +397,7 @@ import sys
 import numpy as np
 from ground_tools.training.augment import AugmentConfig
 from ground_tools.training.data import load_sources, synthetic_camera_rasters
-from ground_tools.training.train import RunBatches, batch_stream, make_region
+from ground_tools.training.batches import RunBatches, batch_stream, make_region
 
 rasters = load_sources([sys.argv[1]])
 batches = RunBatches(
@@ -514,7 +509,7 @@ def test_cuda_without_a_gpu_is_a_one_line_error(tmp_path, capsys):
 
 
 def test_soft_targets_are_warped_with_the_crop_and_match_hard_labels_when_whole():
-    from ground_tools.training.train import to_target_tensor
+    from ground_tools.training.tensors import to_target_tensor
 
     rng = np.random.default_rng(4)
     image, labels = _toy_raster(rng, 200, 200)

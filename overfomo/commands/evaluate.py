@@ -157,8 +157,8 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from ground_tools.report.document import markdown_table
+    from overfomo.evaluation.comparison import summary_table
     from overfomo.evaluation.processes import StageError
-    from overfomo.evaluation.report import summary_table
     from overfomo.evaluation.runner import run_evaluation
     from overfomo.evaluation.specs import DEFAULT_FIELDS, EvalConfig, default_jobs
     from overfomo.progress import TqdmProgress

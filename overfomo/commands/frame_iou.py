@@ -149,14 +149,8 @@ def run(args: argparse.Namespace) -> int:
     from companion.perception.segmenter import load_segmenter
     from ground_tools.frames import camera_of_log
     from ground_tools.report.document import fmt
-    from ground_tools.scoring.frame_scores import (
-        DEFAULT_MIN_CR,
-        FieldTruth,
-        bin_by_blur,
-        score_flight,
-        survey_frames,
-        write_outputs,
-    )
+    from ground_tools.scoring.frame_scores import FieldTruth, score_flight, survey_frames
+    from ground_tools.scoring.frame_summary import DEFAULT_MIN_CR, bin_by_blur, write_outputs
     from ground_tools.scoring.score import check_model_exists, scoring_backend
     from overfomo.progress import TqdmProgress
 

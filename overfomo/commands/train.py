@@ -54,8 +54,8 @@ def _class_weights(text: str) -> tuple[float, float, float]:
 
 
 def register(subparsers) -> None:
+    from ground_tools.training.config import DEVICES
     from ground_tools.training.model import DEFAULT_ARCHITECTURE, architecture_names
-    from ground_tools.training.train import DEVICES
 
     parser = subparsers.add_parser(
         "train",
@@ -243,7 +243,9 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from ground_tools.training.augment import AugmentConfig
-    from ground_tools.training.train import TrainConfig, export_checkpoint, train
+    from ground_tools.training.checkpoints import export_checkpoint
+    from ground_tools.training.config import TrainConfig
+    from ground_tools.training.train import train
 
     command = "overfomo " + shlex.join(sys.argv[1:]) if sys.argv and "overfomo" in sys.argv[0] else ""
     if args.fit_temperature:

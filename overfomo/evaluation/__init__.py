@@ -11,5 +11,7 @@ At the end: results.csv / results.json, the paper's figures and report.md / repo
     processes  `overfomo` child processes: one command, one lockstep SITL flight (sitl + fly), failures
     stages     field -> plan -> law -> fly -> score for one flight, and the result it hands on
     runner     every flight through its stages, a few in parallel; results.csv / results.json
-    report     the summary table, the comparison with STC-PA, figures and report.md
+    comparison the summary table, the comparison with STC-PA, the paired differences (bootstrap)
+    report_figures  what the figures show, read from the run folder (SSIM histograms, maps, paths)
+    report     report.md / report.html with its tables and figures
 """

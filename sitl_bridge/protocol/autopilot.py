@@ -14,10 +14,11 @@ from dataclasses import dataclass
 
 from sitl_bridge.dialect import mavlink
 from sitl_bridge.protocol.links import Link
-from sitl_bridge.protocol.mission import MissionTransfer, Outgoing, int_param
+from sitl_bridge.protocol.mission import MissionTransfer, Outgoing
 from sitl_bridge.protocol.telemetry import DEFAULT_STREAMS_S, Telemetry
 from sitl_bridge.vehicle.events import CurrentChanged, Disarmed, Event, ItemReached, Landed, ModeChanged, Text
 from sitl_bridge.vehicle.flight_mode import FlightMode
+from sitl_bridge.vehicle.mission_item import int_param
 from sitl_bridge.vehicle.navigator import Navigator
 from sitl_bridge.vehicle.params import ParamError, ParamStore, param_from_wire
 from sitl_bridge.vehicle.sim_vehicle import SimVehicle

@@ -12,7 +12,8 @@ Download (vehicle -> GCS): MISSION_REQUEST_LIST -> MISSION_COUNT; MISSION_REQUES
 Also MISSION_CLEAR_ALL and MISSION_SET_CURRENT. Mission, geofence and rally lists are kept apart.
 
 Messages in are pymavlink message objects (or anything with the same attributes); messages out are
-`Outgoing(name, fields)` for the protocol layer to encode. Time comes in as an argument.
+`Outgoing(name, fields)` for the protocol layer to encode. Time comes in as an argument. The items stored are
+the vehicle's `MissionItem`s (sitl_bridge.vehicle.mission_item), which the navigator flies.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from dataclasses import dataclass, field
 
 from mission.items import GLOBAL_FRAMES, wire_fields
 from sitl_bridge.dialect import mavlink
+from sitl_bridge.vehicle.mission_item import MissionItem
 
 KNOWN_TYPES = (
     mavlink.MAV_MISSION_TYPE_MISSION,
@@ -96,36 +98,6 @@ MISSION_FRAME_COMMANDS = frozenset(
 TERRAIN_FRAMES = (mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT, mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT_INT)
 
 
-@dataclass(frozen=True, kw_only=True)
-class MissionItem:
-    """A stored MISSION_ITEM_INT (x, y: degrees * 1e7 in global frames; z: metres)."""
-
-    seq: int
-    frame: int
-    command: int
-    current: int = 0
-    autocontinue: int = 1
-    param1: float = 0.0
-    param2: float = 0.0
-    param3: float = 0.0
-    param4: float = 0.0
-    x: int = 0
-    y: int = 0
-    z: float = 0.0
-    mission_type: int = mavlink.MAV_MISSION_TYPE_MISSION
-
-    @property
-    def lat(self) -> float:
-        return self.x / 1e7
-
-    @property
-    def lon(self) -> float:
-        return self.y / 1e7
-
-    def fields(self) -> dict:
-        return dict(wire_fields(self), mission_type=self.mission_type)
-
-
 @dataclass(frozen=True)
 class Outgoing:
     name: str  # MAVLink message name, e.g. "MISSION_REQUEST_INT"
@@ -141,11 +113,6 @@ class MissionCommitted:
 
 def _finite(value: float) -> float:
     return float(value) if math.isfinite(value) else float("nan")
-
-
-def int_param(value: float, default: int) -> int:
-    """A command or item parameter as an int (NaN, which MAVSDK sends for 'unused', gives the default)."""
-    return int(value) if math.isfinite(value) else default
 
 
 def item_from_message(msg, mission_type: int) -> MissionItem:

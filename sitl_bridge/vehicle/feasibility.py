@@ -7,9 +7,10 @@ available, loitering"). Pure.
 from __future__ import annotations
 
 from mission.geodesy import LocalFrame
+from mission.items import GLOBAL_FRAMES
 from sitl_bridge.dialect import mavlink
-from sitl_bridge.protocol.mission import GLOBAL_FRAMES, MissionItem
 from sitl_bridge.vehicle.geofence import Geofence
+from sitl_bridge.vehicle.mission_item import MissionItem
 
 TAKEOFF_COMMANDS = (mavlink.MAV_CMD_NAV_TAKEOFF, mavlink.MAV_CMD_NAV_VTOL_TAKEOFF)
 LAND_COMMANDS = (mavlink.MAV_CMD_NAV_LAND, mavlink.MAV_CMD_NAV_VTOL_LAND)

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 from mission.geodesy import LocalFrame
 from sitl_bridge.dialect import mavlink
-from sitl_bridge.protocol.mission import MissionItem, int_param
+from sitl_bridge.vehicle.mission_item import MissionItem, int_param
 
 POLYGON_INCLUSION = mavlink.MAV_CMD_NAV_FENCE_POLYGON_VERTEX_INCLUSION
 POLYGON_EXCLUSION = mavlink.MAV_CMD_NAV_FENCE_POLYGON_VERTEX_EXCLUSION

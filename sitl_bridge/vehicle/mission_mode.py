@@ -16,7 +16,6 @@ import math
 from typing import TYPE_CHECKING
 
 from sitl_bridge.dialect import mavlink
-from sitl_bridge.protocol.mission import MissionItem, int_param
 from sitl_bridge.vehicle.dynamics import (
     PhysicalState,
     Setpoint,
@@ -26,6 +25,7 @@ from sitl_bridge.vehicle.dynamics import (
 )
 from sitl_bridge.vehicle.events import CurrentChanged, ItemReached, Text
 from sitl_bridge.vehicle.flight_mode import FlightMode
+from sitl_bridge.vehicle.mission_item import MissionItem, int_param
 from sitl_bridge.vehicle.modes import MissionBlock, Target, idle_setpoint
 
 if TYPE_CHECKING:

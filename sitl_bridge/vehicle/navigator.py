@@ -13,12 +13,12 @@ import math
 
 from mission.geodesy import LocalFrame
 from sitl_bridge.dialect import mavlink
-from sitl_bridge.protocol.mission import MissionItem
 from sitl_bridge.vehicle.dynamics import PhysicalState, Setpoint
 from sitl_bridge.vehicle.events import Event, ModeChanged, Text
 from sitl_bridge.vehicle.feasibility import mission_rejection
 from sitl_bridge.vehicle.flight_mode import FlightMode
 from sitl_bridge.vehicle.geofence import Geofence
+from sitl_bridge.vehicle.mission_item import MissionItem
 from sitl_bridge.vehicle.mission_mode import MissionMode
 from sitl_bridge.vehicle.modes import LandMode, LoiterMode, NavigatorMode, RtlMode, TakeoffMode, Target
 from sitl_bridge.vehicle.params import ParamStore
