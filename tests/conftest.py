@@ -57,7 +57,7 @@ def model(tmp_path_factory) -> Path:
     import os
     import shutil
 
-    from companion.model_info import DEFAULT_MODEL
+    from companion.perception.model_info import DEFAULT_MODEL
     from ground_tools.training.export import write_excess_green_model
 
     folder = tmp_path_factory.mktemp("flight-model")

@@ -1,6 +1,6 @@
 """MAVLink 2 signing end to end: `overfomo fly --signing-key FILE` against `overfomo sitl --signing-key FILE`.
 
-MAVSDK cannot sign, so the companion puts its signing router (companion.signing) in front of it. The flight
+MAVSDK cannot sign, so the companion puts its signing router (companion.link.signing) in front of it. The flight
 is signed and works; a third party on the bridge's GCS link (pymavlink) sends DO_CHANGE_SPEED unsigned and
 signed with a wrong key all through the flight, and the bridge ignores every one of them, while a command
 signed with the right key is answered. A key file that is not a key: a one-line error, exit 2, no log.
@@ -18,9 +18,9 @@ import pytest
 from cli_fixtures import run_cli
 from sitl_fixtures import Gcs, free_port, lockstep_sitl
 
-from companion.app import EXIT_OK, fly
-from companion.flight_log import read_flight_log
-from companion.signing import mavutil_address
+from companion.flight.app import EXIT_OK, fly
+from companion.link.signing import mavutil_address
+from companion.log.flight_log import read_flight_log
 from mission.errors import UserError
 from mission.signing_key import SigningKeyError, load_signing_key, parse_signing_key
 
@@ -36,7 +36,7 @@ def test_one_key_file_format_for_the_bridge_and_the_companion(tmp_path):
     key (before, each had a reader of its own, and spaced hex digits were a key to one and a passphrase to
     the other)."""
     import sitl_bridge.bridge
-    from companion import app
+    from companion.flight import app
 
     assert sitl_bridge.bridge.load_signing_key is app.load_signing_key is load_signing_key
     words = tmp_path / "words.key"
@@ -230,7 +230,7 @@ def test_the_router_passes_only_good_signatures_and_signs_what_mavsdk_sends():
     key, and the vehicle's side gets MAVSDK's plain frame signed with it."""
     from pymavlink.dialects.v20 import common as mavlink
 
-    from companion.signing import SigningRouter, signing_timestamp
+    from companion.link.signing import SigningRouter, signing_timestamp
 
     key = bytes(range(32))
     vehicle_port = free_port()

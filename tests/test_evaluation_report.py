@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from cli_fixtures import run_cli
 
-from overfomo.evaluation.report import bootstrap_mean_interval, paired_differences, report_from_results
+from overfomo.evaluation.comparison import bootstrap_mean_interval, paired_differences
+from overfomo.evaluation.report import report_from_results
 
 FIELDS = [f"weedmap-00{i}" for i in range(5)]
 
@@ -162,7 +163,7 @@ def test_the_report_and_its_figures_are_redrawn_from_the_results_without_flying(
 
 
 def test_pareto_front():
-    from ground_tools.evaluation_figures import pareto_front
+    from ground_tools.report.evaluation_figures import pareto_front
 
     points = [(100.0, 1.2), (90.0, 1.25), (120.0, 1.3), (95.0, 1.1), (90.0, 1.25)]
     assert [points[i] for i in pareto_front(points)][:1] == [(90.0, 1.25)]
@@ -226,7 +227,7 @@ def test_the_report_draws_the_comparison_from_the_kept_maps_and_scores_no_mosaic
 
     from ground_fixtures import GreennessSegmenter, open_field, write_flight
 
-    import ground_tools.scoring as scoring
+    import ground_tools.scoring.mosaic_score as scoring
     from overfomo.evaluation.paths import EvalPaths
     from overfomo.evaluation.runner import run_evaluation
     from overfomo.evaluation.specs import EvalConfig
@@ -265,7 +266,7 @@ def test_the_report_draws_the_comparison_from_the_kept_maps_and_scores_no_mosaic
     monkeypatch.setattr(scoring, "score_mosaic", counting_score_mosaic)
     figures = ("ssim_comparison.png", "paths.png")
     segmenter.calls = 0
-    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report"):
+    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report_figures"):
         report_from_results(out)
     assert rescored == [] and segmenter.calls == 0
     assert not [r for r in caplog.records if scoring.DISPLAY_MAPS_FILE in r.getMessage()]
@@ -274,7 +275,7 @@ def test_the_report_draws_the_comparison_from_the_kept_maps_and_scores_no_mosaic
     # An older run folder, without the kept maps: the mosaic is scored again (not segmented), and logged.
     next(paths.out.glob(f"flights/*/*/score/{scoring.DISPLAY_MAPS_FILE}")).unlink()
     caplog.clear()
-    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report"):
+    with caplog.at_level(logging.INFO, logger="overfomo.evaluation.report_figures"):
         report_from_results(out)
     assert rescored == [None]
     assert len([r for r in caplog.records if scoring.DISPLAY_MAPS_FILE in r.getMessage()]) == 1
