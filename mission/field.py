@@ -46,6 +46,13 @@ class Field:
     def area_m2(self) -> float:
         return float(self.local_polygon().area)
 
+    @property
+    def default_home(self) -> tuple[float, float]:
+        """(lat, lon) where a simulated vehicle takes off unless told otherwise: the outline's first vertex,
+        on the field's edge, where a pilot would stand."""
+        lon, lat = self.outline.exterior.coords[0][:2]
+        return float(lat), float(lon)
+
 
 @dataclass(frozen=True, kw_only=True)
 class FieldFolder:

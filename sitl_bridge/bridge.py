@@ -25,7 +25,8 @@ from mission.camera import CameraModel
 from mission.errors import UserError
 from mission.frame_stream import DEFAULT_CAMERA_URL, encode_frame
 from mission.signing_key import load_signing_key
-from sitl_bridge.camera.emulator import CameraEmulator, CameraPose, frame_blur_px, frame_gsd_m
+from sitl_bridge.camera.emulator import CameraEmulator, CameraPose
+from sitl_bridge.camera.header import frame_header
 from sitl_bridge.camera.stream import CameraStreamServer
 from sitl_bridge.clock import DEFAULT_LOCKSTEP_SPEEDUP, ClockMode, SimClock
 from sitl_bridge.protocol.autopilot import AutopilotProtocol, ProtocolConfig
@@ -76,12 +77,6 @@ class BridgeConfig:
     faults: tuple[Fault, ...] = ()  # injected faults (faults.py)
 
 
-def _default_home(outline) -> tuple[float, float]:
-    """The first vertex of the outline: on the field's edge, where a pilot would stand."""
-    lon, lat = outline.exterior.coords[0][:2]
-    return float(lat), float(lon)
-
-
 class Bridge:
     def __init__(self, config: BridgeConfig, *, on_ready=None):
         """`on_ready(line)` is called (in the bridge's thread) once it listens, with the 'sitl ready' line."""
@@ -103,7 +98,7 @@ class Bridge:
         from mission.field import load_field_dir
 
         folder = load_field_dir(field_dir)
-        home = config.home or _default_home(folder.field.outline)
+        home = config.home or folder.field.default_home
         self.emulator = CameraEmulator.from_file(
             folder.orthomosaic or field_dir / "orthomosaic.tif", config.camera, exposure_s=config.exposure_s
         )
@@ -391,29 +386,20 @@ class Bridge:
         seq = self._frame_seq
         self._frame_seq += 1
         self.frames_taken += 1
-        camera = self.config.camera
-        header = {
-            "seq": seq,
-            "t": round(state.t, 6),
-            "lat": lat,
-            "lon": lon,
-            "alt": alt,
-            "yaw": yaw_deg,
-            "speed": speed,
-            "roll": math.degrees(state.roll),
-            "pitch": math.degrees(state.pitch),
-            "vn": state.vel_north,
-            "ve": state.vel_east,
-            "vd": -state.climb,
-            "course": math.degrees(state.course) % 360.0,
-            "gsd_m": frame_gsd_m(camera, alt),
-            "mode": vehicle.navigator.mode.name,
-            "mission_seq": vehicle.navigator.current_seq,
-            "source": "overfomo-sitl",
-            "blur_px": round(frame_blur_px(camera, speed, alt, self.config.exposure_s), 3)
-            if self.config.blur
-            else 0.0,
-        }
+        header = frame_header(
+            seq,
+            state.t,
+            pose,
+            roll_deg=math.degrees(state.roll),
+            pitch_deg=math.degrees(state.pitch),
+            vel_ned=(state.vel_north, state.vel_east, -state.climb),
+            camera=self.config.camera,
+            exposure_s=self.config.exposure_s,
+            blur=self.config.blur,
+            source="overfomo-sitl",
+            mode=vehicle.navigator.mode.name,
+            mission_seq=vehicle.navigator.current_seq,
+        )
         receivers = self.camera_server.broadcast(encode_frame(header, image, self.config.frame_encoding))
         self.protocol.camera_image_captured(seq, lat, lon, alt, yaw_deg)
         if self.clock.mode == ClockMode.LOCKSTEP and receivers:

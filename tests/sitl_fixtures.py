@@ -210,8 +210,7 @@ def bridge_home(field_dir: Path) -> tuple[float, float]:
     """(lat, lon) of the bridge's default home: the first vertex of the field's outline."""
     from mission.field import load_field_dir
 
-    lon, lat = load_field_dir(field_dir).field.outline.exterior.coords[0][:2]
-    return lat, lon
+    return load_field_dir(field_dir).field.default_home
 
 
 def planned_survey(field_dir: Path, *, nominal: float):

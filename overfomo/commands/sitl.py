@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 
 from mission.errors import UserError
@@ -11,6 +12,8 @@ from overfomo.commands._args import EXAMPLE_LAT_LON, positive_number, split_numb
 
 DEFAULT_MAVLINK = "udpout://127.0.0.1:14540"
 DEFAULT_CAMERA = "tcp://127.0.0.1:5600"
+AUTOPILOTS = ("builtin", "px4-sih")
+DEFAULT_BATTERY_MINUTES = 25.0  # sitl_bridge.autopilots.px4's, without importing it for --help
 
 
 def parse_home(text: str) -> tuple[float, float, float | None]:
@@ -64,6 +67,41 @@ def register(subparsers) -> None:
     )
     parser.add_argument(
         "--field", required=True, metavar="DIR", help="field folder with field.geojson and orthomosaic.tif"
+    )
+    parser.add_argument(
+        "--autopilot",
+        choices=AUTOPILOTS,
+        default="builtin",
+        help="the vehicle: 'builtin' (this bridge's PX4-like multicopter, the default) or 'px4-sih' (real PX4 "
+        "SITL with its SIH simulator, from --px4-sitl; the camera rides on PX4's simulated true pose)",
+    )
+    parser.add_argument(
+        "--px4-sitl",
+        metavar="DIR",
+        help="with --autopilot px4-sih: a PX4 SITL folder holding bin/px4 and etc/ (PX4-Autopilot's "
+        "build/px4_sitl_default after `make px4_sitl_default`; default $OVERFOMO_PX4_SITL)",
+    )
+    parser.add_argument(
+        "--instance",
+        type=int,
+        default=0,
+        metavar="N",
+        help="with px4-sih: PX4's instance (-i N), which moves its ports by N (the API link to 14540 + N)",
+    )
+    parser.add_argument(
+        "--battery-minutes",
+        metavar="M",
+        help=f"with px4-sih: how long the simulated battery lasts armed (default {DEFAULT_BATTERY_MINUTES:g})",
+    )
+    parser.add_argument(
+        "--ready-timeout",
+        metavar="SECONDS",
+        help="with px4-sih: how long PX4 may take to be ready for take-off (default 60)",
+    )
+    parser.add_argument(
+        "--px4-workdir",
+        metavar="DIR",
+        help="with px4-sih: PX4's own folder for its parameters, logs and dataman (default: a new temporary one)",
     )
     parser.add_argument(
         "--home",
@@ -165,7 +203,94 @@ def register(subparsers) -> None:
     parser.set_defaults(handler=run)
 
 
+# The built-in vehicle's flags that PX4 SITL has no use for, with why: (dest, default, reason).
+NOT_FOR_PX4 = (
+    ("mavlink", DEFAULT_MAVLINK, "PX4's API link sends to udp 14540 + --instance"),
+    ("lockstep", False, "PX4's clock does not wait for the camera; --speedup sets its speed factor"),
+    ("wind", None, "SIH's wind is PX4's own (its SIH_* parameters: --param)"),
+    ("gps_noise", "0", "SIH's sensor noise is PX4's own"),
+    ("fault", [], "PX4 has its own failure injection (SYS_FAILURE_EN, `failure` command)"),
+    ("px4", "main", "this is PX4 itself"),
+    ("signing_key", None, "signing on PX4 SITL is not wired up yet"),
+    ("seed", 0, "SIH is deterministic"),
+)
+
+
 def run(args: argparse.Namespace) -> int:
+    if args.autopilot == "px4-sih":
+        return run_px4_sih(args)
+    for flag in ("px4_sitl", "battery_minutes", "px4_workdir", "ready_timeout"):
+        if getattr(args, flag) is not None and not (
+            flag == "px4_sitl" and args.px4_sitl == os.environ.get("OVERFOMO_PX4_SITL")
+        ):
+            raise UserError(f"--{flag.replace('_', '-')} is for --autopilot px4-sih")
+    return run_builtin(args)
+
+
+def run_px4_sih(args: argparse.Namespace) -> int:
+    import tempfile
+    from dataclasses import replace
+    from pathlib import Path
+
+    from mission.camera import CameraModel
+    from mission.frame_stream import parse_tcp_url
+    from sitl_bridge.autopilots.px4 import Px4SihConfig, check_sitl_dir
+    from sitl_bridge.autopilots.run import Px4SihRun, RealSitlConfig
+
+    for dest, default, why in NOT_FOR_PX4:
+        if getattr(args, dest) != default:
+            raise UserError(f"--{dest.replace('_', '-')} does not apply to --autopilot px4-sih: {why}")
+    if args.gcs not in (None, "udpout://127.0.0.1:14550"):
+        raise UserError("--gcs: PX4 SITL's ground-station link always sends to udpout://127.0.0.1:14550")
+    sitl_dir = check_sitl_dir(args.px4_sitl or os.environ.get("OVERFOMO_PX4_SITL"))
+    home = parse_home(args.home) if args.home else None
+    if home is None:
+        from mission.field import load_field_dir
+
+        home = (*load_field_dir(args.field).field.default_home, None)
+    camera = CameraModel()
+    if args.frame_rate:
+        camera = replace(camera, frame_rate_hz=positive_number(args.frame_rate, "--frame-rate"))
+    try:
+        parse_tcp_url(args.camera)
+    except ValueError as exc:
+        raise UserError(str(exc)) from None
+    workdir = Path(args.px4_workdir) if args.px4_workdir else Path(tempfile.mkdtemp(prefix="overfomo-px4-"))
+    if args.px4_workdir and workdir.exists() and any(workdir.iterdir()):
+        raise UserError(f"--px4-workdir {workdir} is not empty: PX4 would boot with what it holds")
+    px4 = Px4SihConfig(
+        sitl_dir=sitl_dir,
+        workdir=workdir,
+        home=(home[0], home[1], home[2] if home[2] is not None else 100.0),
+        instance=args.instance,
+        speed_factor=positive_number(args.speedup, "--speedup") if args.speedup else 1.0,
+        battery_minutes=positive_number(args.battery_minutes, "--battery-minutes")
+        if args.battery_minutes
+        else DEFAULT_BATTERY_MINUTES,
+        params=dict(parse_param(p) for p in args.param),
+        ready_timeout_s=positive_number(args.ready_timeout, "--ready-timeout")
+        if args.ready_timeout
+        else 60.0,
+    )
+    config = RealSitlConfig(
+        field_dir=Path(args.field),
+        px4=px4,
+        camera_url=args.camera,
+        camera=camera,
+        exposure_s=positive_number(args.exposure, "--exposure") if args.exposure else None,
+        blur=not args.no_blur,
+        encoding=args.encoding,
+        exit_on_landed=args.exit_on_landed,
+        max_sim_time_s=positive_number(args.max_sim_time, "--max-sim-time") if args.max_sim_time else None,
+    )
+    run = Px4SihRun(config, on_ready=lambda line: print(line, file=sys.stderr, flush=True))
+    code = run.run()
+    if code != 0:
+        print(f"overfomo sitl: {run.reason}", file=sys.stderr)
+    return code
+
+
+def run_builtin(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
     from mission.camera import CameraModel

@@ -1,0 +1,141 @@
+"""`overfomo sitl --autopilot px4-sih`: PX4 SITL as the vehicle, the camera at its true pose, until stopped
+(Ctrl-C, SIGTERM), landed (`exit_on_landed`) or out of simulated time. PX4 never outlives it."""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import signal
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from mission.camera import CameraModel
+from mission.errors import UserError
+from sitl_bridge.autopilots.camera import AIRBORNE_ALT_M, TruePoseCamera
+from sitl_bridge.autopilots.process import SitlProcess
+from sitl_bridge.autopilots.px4 import Px4SihConfig, start_px4
+from sitl_bridge.camera.emulator import CameraEmulator
+from sitl_bridge.camera.stream import CameraStreamServer
+
+POLL_S = 0.2  # how often the run looks at PX4's process and the vehicle
+LINGER_S = 2.0  # after the disarm, before PX4 stops: its clients hear the disarm first
+
+
+@dataclass(frozen=True, kw_only=True)
+class RealSitlConfig:
+    field_dir: Path
+    px4: Px4SihConfig
+    camera_url: str = "tcp://127.0.0.1:5600"
+    camera: CameraModel = CameraModel()
+    exposure_s: float | None = None
+    blur: bool = True
+    encoding: str = "rgb8"
+    exit_on_landed: bool = False
+    max_sim_time_s: float | None = None
+
+
+class Px4SihRun:
+    """One run; `exit_code` once it is over."""
+
+    def __init__(self, config: RealSitlConfig, *, on_ready: Callable[[str], None] | None = None):
+        from mission.field import load_field_dir
+
+        field_dir = Path(config.field_dir)
+        if not field_dir.is_dir():
+            raise UserError(f"{field_dir}: not a field folder")
+        folder = load_field_dir(field_dir)
+        self.px4_config = config.px4
+        self.config = config
+        self.on_ready = on_ready
+        # what can be refused is refused before PX4 starts
+        self.emulator = CameraEmulator.from_file(
+            folder.orthomosaic or field_dir / "orthomosaic.tif", config.camera, exposure_s=config.exposure_s
+        )
+        try:
+            self.server = CameraStreamServer(config.camera_url)
+        except ValueError as exc:
+            raise UserError(str(exc)) from None
+        self.process: SitlProcess | None = None
+        self.camera: TruePoseCamera | None = None
+        self.exit_code: int | None = None
+        self.reason = ""
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._stop: asyncio.Event | None = None
+
+    def stop(self) -> None:
+        """End the run from another thread (as SIGTERM does for the command)."""
+        if self._loop is not None and self._stop is not None and not self._loop.is_closed():
+            with contextlib.suppress(RuntimeError):  # the loop already finished
+                self._loop.call_soon_threadsafe(self._stop.set)
+
+    def ready_line(self) -> str:
+        ports = self.px4_config.ports
+        return (
+            f"sitl ready: mavlink -> udpout://127.0.0.1:{ports.api_remote}, "
+            f"udpout://127.0.0.1:{ports.gcs_remote}, camera on {self.server.url} (PX4 SITL, SIH, instance "
+            f"{self.px4_config.instance}; log {self.px4_config.workdir / 'px4.log'})"
+        )
+
+    def run(self) -> int:
+        self.process = start_px4(self.px4_config)
+        try:
+            asyncio.run(self._serve())
+        finally:
+            self.process.stop()
+        return self.exit_code if self.exit_code is not None else 0
+
+    async def _serve(self) -> None:
+        loop = asyncio.get_running_loop()
+        stop = self._stop = asyncio.Event()
+        self._loop = loop
+        if threading.current_thread() is threading.main_thread():  # as a command; in a thread, `stop()`
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                loop.add_signal_handler(sig, stop.set)
+        try:
+            await self.server.start()
+        except OSError as exc:
+            raise UserError(
+                f"cannot serve the camera stream on {self.config.camera_url}: {exc.strerror}"
+            ) from None
+        self.camera = TruePoseCamera(
+            self.emulator,
+            self.server,
+            camera=self.config.camera,
+            home_amsl=self.px4_config.home[2],
+            blur=self.config.blur,
+            encoding=self.config.encoding,
+            source="px4-sih",
+        )
+        transport, _ = await loop.create_datagram_endpoint(
+            lambda: self.camera, local_addr=("127.0.0.1", self.px4_config.ports.truth_remote)
+        )
+        if self.on_ready is not None:
+            self.on_ready(self.ready_line())
+        took_off = False
+        try:
+            while not stop.is_set():
+                await asyncio.wait({asyncio.ensure_future(stop.wait())}, timeout=POLL_S)
+                if not self.process.running():
+                    self._end(1, f"PX4 SITL exited during the run: {self.process.log_tail()}")
+                    return
+                latest = self.camera.latest
+                if latest is None:
+                    continue
+                took_off = took_off or latest.alt > AIRBORNE_ALT_M
+                if self.config.exit_on_landed and took_off and self.camera.armed is False:
+                    # PX4 disarms a second or two after it lands; its clients hear it at its heartbeat rate
+                    await asyncio.wait({asyncio.ensure_future(stop.wait())}, timeout=LINGER_S)
+                    self._end(0, "landed and disarmed")
+                    return
+                if self.config.max_sim_time_s is not None and latest.t >= self.config.max_sim_time_s:
+                    self._end(3 if self.config.exit_on_landed else 0, "simulated time limit reached")
+                    return
+            self._end(0, "stopped")
+        finally:
+            transport.close()
+            await self.server.close()
+
+    def _end(self, code: int, reason: str) -> None:
+        self.exit_code, self.reason = code, reason

@@ -1,0 +1,280 @@
+"""Real PX4 in the loop: `overfomo sitl --autopilot px4-sih` starts PX4 SITL (SIH, airframe 10040) over a
+field, with the camera at PX4's simulated true pose, and the companion flies it as it flies the built-in
+vehicle. PX4 comes from $OVERFOMO_PX4_SITL (.ci/run unpacks it); without it the flights skip, saying how
+to get it. The bad-input checks need no PX4: a folder without one, a px4 that exits at start or never
+gets ready (stand-ins), ports already taken.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import stat
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from cli_fixtures import run_cli
+
+from mission.synth import write_synthetic_field
+
+PX4_SITL = os.environ.get("OVERFOMO_PX4_SITL")
+NEEDS_PX4 = pytest.mark.skipif(
+    not PX4_SITL,
+    reason="no PX4 SITL: set OVERFOMO_PX4_SITL to a PX4 build folder (bin/px4, etc/), e.g. PX4-Autopilot's "
+    "build/px4_sitl_default after `make px4_sitl_default` (README, 'Fly real PX4 SITL')",
+)
+SPEED_FACTOR = 4  # PX4_SIM_SPEED_FACTOR: 3.7 x faster, the same speeds (the PX4 build's README)
+NOMINAL = 3.0
+
+
+def px4_processes(workdir: Path) -> list[int]:
+    """PIDs of px4 processes whose working folder is `workdir`."""
+    pids = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            if Path(os.readlink(proc / "cwd")) == workdir.resolve() and "px4" in (proc / "comm").read_text():
+                pids.append(int(proc.name))
+        except OSError:
+            continue
+    return pids
+
+
+def fake_px4(folder: Path, script: str) -> Path:
+    """A folder shaped like a PX4 SITL build whose bin/px4 runs `script` (sh)."""
+    (folder / "bin").mkdir(parents=True)
+    (folder / "etc" / "init.d-posix").mkdir(parents=True)
+    (folder / "etc" / "init.d-posix" / "rcS").write_text("# a stand-in\n")
+    binary = folder / "bin" / "px4"
+    binary.write_text(f"#!/bin/sh\n{script}\n")
+    binary.chmod(binary.stat().st_mode | stat.S_IXUSR)
+    return folder
+
+
+@pytest.fixture(scope="module")
+def px4_field(tmp_path_factory) -> Path:
+    return write_synthetic_field(tmp_path_factory.mktemp("px4") / "field", seed=15, size_m=(12.0, 16.0))
+
+
+def sitl_px4(field: Path, *extra: str, px4_sitl: str | Path | None = None, workdir: Path, timeout=120):
+    return run_cli(
+        "sitl",
+        "--field",
+        str(field),
+        "--autopilot",
+        "px4-sih",
+        "--px4-sitl",
+        str(px4_sitl or PX4_SITL),
+        "--px4-workdir",
+        str(workdir),
+        *extra,
+        timeout=timeout,
+    )
+
+
+def one_line_error(done, message: str) -> None:
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode == 2, done.stderr
+    assert len(lines) == 1 and message in lines[0] and "Traceback" not in done.stderr, done.stderr
+
+
+# --- bad input: a one-line error, exit 2, nothing left running -------------------------------------------
+
+
+def test_a_folder_without_px4_is_a_one_line_error(px4_field, tmp_path):
+    done = sitl_px4(px4_field, px4_sitl=tmp_path, workdir=tmp_path / "run")
+    one_line_error(done, "no executable bin/px4 there")
+
+
+def test_a_px4_that_exits_at_start_is_a_one_line_error(px4_field, tmp_path):
+    folder = fake_px4(
+        tmp_path / "px4", "echo 'ERROR [px4] Startup script returned with return value: 1'; exit 3"
+    )
+    done = sitl_px4(px4_field, px4_sitl=folder, workdir=tmp_path / "run")
+    one_line_error(done, "PX4 SITL exited at start (exit 3)")
+    assert "Startup script returned" in done.stderr  # what PX4 said, so the user need not open the log
+
+
+def test_a_px4_not_ready_in_time_is_a_one_line_error_and_is_stopped(px4_field, tmp_path):
+    folder = fake_px4(tmp_path / "px4", "echo booting; exec sleep 600")
+    workdir = tmp_path / "run"
+    done = sitl_px4(px4_field, "--ready-timeout", "2", px4_sitl=folder, workdir=workdir)
+    one_line_error(done, "PX4 SITL was not ready within 2 s")
+    assert px4_processes(workdir) == []  # the stand-in's sleep was px4's process: stopped
+
+
+def test_ports_already_taken_are_a_one_line_error(px4_field, tmp_path):
+    folder = fake_px4(tmp_path / "px4", "exit 0")
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as taken:
+        taken.bind(("127.0.0.1", 19410 + 7))  # instance 7's truth link
+        done = sitl_px4(px4_field, "--instance", "7", px4_sitl=folder, workdir=tmp_path / "run")
+    one_line_error(done, "UDP port 19417 is already taken")
+
+
+def test_flags_px4_has_no_use_for_are_refused(px4_field, tmp_path):
+    folder = fake_px4(tmp_path / "px4", "exit 0")
+    for flags, message in (
+        (["--lockstep"], "--lockstep does not apply to --autopilot px4-sih"),
+        (["--wind", "4"], "--wind does not apply"),
+        (["--gcs", "udpout://127.0.0.1:14999"], "always sends to udpout://127.0.0.1:14550"),
+    ):
+        one_line_error(sitl_px4(px4_field, *flags, px4_sitl=folder, workdir=tmp_path / "run"), message)
+    one_line_error(
+        run_cli("sitl", "--field", str(px4_field), "--battery-minutes", "20"), "is for --autopilot px4-sih"
+    )
+
+
+# --- PX4 itself ------------------------------------------------------------------------------------------
+
+
+def start_sitl(field: Path, workdir: Path, *extra: str) -> tuple[subprocess.Popen, str]:
+    """`overfomo sitl --autopilot px4-sih` in the background; (process, its ready line)."""
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "overfomo",
+            "sitl",
+            "--field",
+            str(field),
+            "--autopilot",
+            "px4-sih",
+            "--px4-sitl",
+            PX4_SITL,
+            "--px4-workdir",
+            str(workdir),
+            *extra,
+        ],
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    line = proc.stderr.readline()
+    assert line.startswith("sitl ready: mavlink -> udpout://127.0.0.1:14540"), line + proc.stderr.read()
+    return proc, line
+
+
+@NEEDS_PX4
+@pytest.mark.slow
+@pytest.mark.parametrize("ending", ["SIGTERM", "parent killed"])
+def test_no_px4_outlives_sitl(px4_field, tmp_path, ending):
+    workdir = tmp_path / "run"
+    if ending == "SIGTERM":
+        proc, _ = start_sitl(px4_field, workdir)
+        assert px4_processes(workdir)
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(30) == 0
+    else:  # `overfomo sitl` killed with SIGKILL: it cannot stop PX4; the kernel's parent-death signal does
+        proc, _ = start_sitl(px4_field, workdir)
+        assert px4_processes(workdir)
+        proc.kill()
+        proc.wait(10)
+    deadline = time.monotonic() + 20
+    while px4_processes(workdir) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert px4_processes(workdir) == []
+
+
+@pytest.fixture(scope="module")
+def px4_flight(px4_field, tmp_path_factory, model):
+    """The companion flies the synthetic field on PX4 SITL at PX4_SIM_SPEED_FACTOR 4."""
+    folder = tmp_path_factory.mktemp("px4-flight")
+    proc, ready = start_sitl(px4_field, folder / "px4", "--speedup", str(SPEED_FACTOR), "--exit-on-landed")
+    try:
+        done = run_cli(
+            "fly",
+            "--field",
+            str(px4_field),
+            "--auto-start",
+            "--model",
+            str(model),
+            "--nominal",
+            str(NOMINAL),
+            "--log",
+            str(folder / "log"),
+            "--no-progress",
+            timeout=600,
+        )
+        sitl_code = proc.wait(120)
+    finally:
+        if proc.poll() is None:
+            proc.terminate()
+            proc.wait(30)
+    from companion.log.flight_log import read_flight_log
+
+    return {
+        "fly": done,
+        "sitl": sitl_code,
+        "log": read_flight_log(folder / "log"),
+        "folder": folder,
+        "ready": ready,
+    }
+
+
+@NEEDS_PX4
+@pytest.mark.slow
+def test_the_companion_flies_px4_sitl_to_the_end_and_px4_lands(px4_flight):
+    done, log = px4_flight["fly"], px4_flight["log"]
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "mission complete" in done.stdout and "without the camera" not in done.stdout, done.stdout
+    assert px4_flight["sitl"] == 0  # --exit-on-landed: PX4 landed and disarmed
+    kinds = [e["kind"] for e in log.events]
+    assert "mission_finished" in kinds and "uploaded" in kinds
+    assert {f["header"]["source"] if "header" in f else "px4-sih" for f in log.frames} == {"px4-sih"}
+
+
+@NEEDS_PX4
+@pytest.mark.slow
+def test_px4_frames_come_one_a_simulated_second_segmented_at_px4s_true_pose(px4_flight):
+    frames = px4_flight["log"].frames
+    assert len(frames) > 20
+    times = [f["t"] for f in frames]
+    steps = {round(b - a, 6) for a, b in zip(times, times[1:], strict=False)}
+    assert steps <= {1.0, 2.0}, steps  # one a simulated second (a frame rendered late skips an instant)
+    assert sum(b - a == 1.0 for a, b in zip(times, times[1:], strict=False)) >= 0.9 * (len(times) - 1)
+    assert all(f["cr"] is not None and f["cl"] is not None for f in frames)
+    # the geotag (PX4's estimate, interpolated at the frame's time) against the true pose the frame was cut at
+    from mission.geodesy import LocalFrame
+
+    frame = LocalFrame(frames[0]["true_lat"], frames[0]["true_lon"])
+    errors = []
+    for f in frames:
+        e1, n1 = frame.to_local(f["lat"], f["lon"])
+        e2, n2 = frame.to_local(f["true_lat"], f["true_lon"])
+        errors.append(((e1 - e2) ** 2 + (n1 - n2) ** 2) ** 0.5)
+    # PX4 SIH's GNSS is noisy and the EKF filters it: decimetres, as on a real vehicle without RTK
+    assert float(np.median(errors)) < 0.5 and max(errors) < 1.5, (
+        f"geotag error median {np.median(errors):.2f} m, worst {max(errors):.2f} m"
+    )
+
+
+@NEEDS_PX4
+@pytest.mark.slow
+def test_every_speed_commanded_on_px4_is_the_law_on_the_logged_metrics(px4_flight):
+    from companion.law.speed_law import OverFomoLaw
+
+    law = OverFomoLaw(NOMINAL, 1.0)
+    log = px4_flight["log"]
+    # PX4 does not wait for the companion: a frame that comes late in vehicle time trips the frame watchdog
+    # (1.3 s without a usable frame), which sends the nominal and starts the law afresh (a `fallback` event);
+    # the replay does the same before the late frame, the first one captured less than a frame before it.
+    resets = sorted(e["t"] for e in log.events if e["kind"] == "fallback" and e["t"] is not None)
+    checked = 0
+    for f in log.frames:
+        while resets and f["t"] > resets[0] - 1.0:
+            resets.pop(0)
+            law.reset()
+        if not f.get("adapting"):
+            continue
+        if f["fallback"] or f["cr"] is None:
+            law.reset()
+            continue
+        assert f["speed_cmd"] == pytest.approx(law.step(f["cr"], f["cl"]), abs=1e-9), f["t"]
+        checked += 1
+    assert checked >= 10
+    assert any(f["sent"] and f["ack_ms"] is not None for f in px4_flight["log"].frames)
