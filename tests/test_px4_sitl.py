@@ -126,7 +126,7 @@ def test_flags_px4_has_no_use_for_are_refused(px4_field, tmp_path):
     ):
         one_line_error(sitl_px4(px4_field, *flags, px4_sitl=folder, workdir=tmp_path / "run"), message)
     one_line_error(
-        run_cli("sitl", "--field", str(px4_field), "--battery-minutes", "20"), "is for --autopilot px4-sih"
+        run_cli("sitl", "--field", str(px4_field), "--px4-workdir", "w"), "is for --autopilot px4-sih"
     )
 
 

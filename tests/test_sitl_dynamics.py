@@ -343,3 +343,16 @@ def test_a_nan_speed_type_item_is_ground_speed_and_manual_modes_are_not_the_navi
     assert navigator.cruise_speed == 3.0
     with pytest.raises(ValueError, match="no MANUAL mode"):
         commander.set_mode(FlightMode.MANUAL, vehicle.state)  # the protocol refuses these before asking
+
+
+def test_a_battery_sized_in_minutes_lasts_them_in_hover():
+    """`overfomo sitl --battery-minutes M`: a hover of one simulated minute uses 1/M of the battery."""
+    from sitl_bridge.vehicle.dynamics import battery_capacity_mah
+
+    minutes = 25.0
+    state = PhysicalState(motors_on=True, alt=10.0)
+    hover = Setpoint(target_north=0.0, target_east=0.0, target_alt=10.0, cruise_speed=5.0)
+    for _ in range(3000):  # 60 s in 20 ms steps
+        state = step(state, hover, Limits(), Environment(), 0.02)
+    used = state.battery_used_mah / battery_capacity_mah(minutes)
+    assert used == pytest.approx(1.0 / minutes, rel=0.02)

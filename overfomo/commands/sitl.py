@@ -91,7 +91,9 @@ def register(subparsers) -> None:
     parser.add_argument(
         "--battery-minutes",
         metavar="M",
-        help=f"with px4-sih: how long the simulated battery lasts armed (default {DEFAULT_BATTERY_MINUTES:g})",
+        help="how long the simulated battery lasts: the built-in vehicle's in hover (BAT1_CAPACITY, unless "
+        f"--param sets it), PX4's armed (SIM_BAT_DRAIN); default {DEFAULT_BATTERY_MINUTES:g}, a survey "
+        "multicopter's",
     )
     parser.add_argument(
         "--ready-timeout",
@@ -219,7 +221,7 @@ NOT_FOR_PX4 = (
 def run(args: argparse.Namespace) -> int:
     if args.autopilot == "px4-sih":
         return run_px4_sih(args)
-    for flag in ("px4_sitl", "battery_minutes", "px4_workdir", "ready_timeout"):
+    for flag in ("px4_sitl", "px4_workdir", "ready_timeout"):
         if getattr(args, flag) is not None and not (
             flag == "px4_sitl" and args.px4_sitl == os.environ.get("OVERFOMO_PX4_SITL")
         ):
@@ -318,6 +320,11 @@ def run_builtin(args: argparse.Namespace) -> int:
         mode, speedup = ClockMode.SPEEDUP, positive_number(args.speedup, "--speedup")
     else:
         mode, speedup = ClockMode.REALTIME, None
+    from sitl_bridge.vehicle.dynamics import battery_capacity_mah
+
+    minutes = positive_number(args.battery_minutes, "--battery-minutes") if args.battery_minutes else None
+    params = dict(parse_param(p) for p in args.param)
+    params.setdefault("BAT1_CAPACITY", battery_capacity_mah(minutes or DEFAULT_BATTERY_MINUTES))
     config = BridgeConfig(
         field_dir=args.field,
         home=(home[0], home[1]) if home else None,
@@ -335,7 +342,7 @@ def run_builtin(args: argparse.Namespace) -> int:
         exposure_s=positive_number(args.exposure, "--exposure") if args.exposure else None,
         blur=not args.no_blur,
         frame_encoding=args.encoding,
-        params=dict(parse_param(p) for p in args.param),
+        params=params,
         signing_key_file=args.signing_key,
         exit_on_landed=args.exit_on_landed,
         px4=px4,

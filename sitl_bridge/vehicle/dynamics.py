@@ -29,6 +29,11 @@ HOVER_CURRENT_A = 18.0
 CLIMB_CURRENT_A_PER_MPS = 3.0
 
 
+def battery_capacity_mah(hover_minutes: float) -> float:
+    """The BAT1_CAPACITY that lasts `hover_minutes` of hover (forward flight tilts and draws a little more)."""
+    return hover_minutes / 60.0 * HOVER_CURRENT_A * 1000.0
+
+
 @dataclass(frozen=True, kw_only=True)
 class Limits:
     """The position controller's limits, from the PX4 parameters of the same meaning."""
