@@ -34,8 +34,9 @@ class Bridge:
 
 
 @contextlib.contextmanager
-def lockstep_bridge(field: Path) -> Iterator[Bridge]:
-    """A started bridge (it has said "sitl ready"), stopped on leaving; SystemExit if it does not start."""
+def lockstep_bridge(field: Path, extra_args: tuple[str, ...] = ()) -> Iterator[Bridge]:
+    """A started bridge (it has said "sitl ready"), stopped on leaving; SystemExit if it does not start.
+    `extra_args`: more `overfomo sitl` flags (e.g. --param NAME=VALUE)."""
     mavlink_port, camera_port = free_port(), free_port(socket.SOCK_STREAM)
     # Its log goes to a file, not a pipe: nobody reads it after the start, and a full pipe would block it.
     with tempfile.TemporaryFile("w+", encoding="utf-8") as stderr:
@@ -52,6 +53,7 @@ def lockstep_bridge(field: Path) -> Iterator[Bridge]:
                 f"udpout://127.0.0.1:{mavlink_port}",
                 "--camera",
                 f"tcp://127.0.0.1:{camera_port}",
+                *extra_args,
             ],
             cwd=REPO,
             stdout=subprocess.DEVNULL,

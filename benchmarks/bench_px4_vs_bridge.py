@@ -69,7 +69,12 @@ def fly(field: Path, model: Path, log: Path, speed: float, connect: str, camera:
     )
     if done.returncode != 0:
         raise SystemExit(f"bench_px4_vs_bridge: the flight at {speed} m/s failed: {done.stderr[-800:]}")
-    return flight_summary(read_flight_log(log))
+    flight = read_flight_log(log)
+    summary = flight_summary(flight)
+    times = {e["kind"]: e["t"] for e in reversed(flight.events) if e.get("t") is not None}
+    # the survey proper: from the first waypoint reached (the climb and the way to it before)
+    summary["to_first_waypoint_s"] = times["survey"] - times["mission_start"]
+    return summary
 
 
 def fly_px4(
@@ -121,6 +126,14 @@ def main() -> int:
     parser.add_argument(
         "--px4-sitl", default=os.environ.get("OVERFOMO_PX4_SITL"), help="default $OVERFOMO_PX4_SITL"
     )
+    parser.add_argument("--keep", metavar="DIR", help="write the fields and flight logs here and keep them")
+    parser.add_argument(
+        "--builtin-param",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="a parameter of the built-in vehicle (repeatable), e.g. SIH_KDV=0.4 to try a drag",
+    )
     args = parser.parse_args()
     if not args.px4_sitl:
         parser.error("no PX4 SITL: pass --px4-sitl DIR or set OVERFOMO_PX4_SITL")
@@ -131,11 +144,12 @@ def main() -> int:
         parser.error("--size is WIDTHxHEIGHT and --speeds a comma-separated list of numbers")
     rows = []
     with tempfile.TemporaryDirectory(prefix="bench-px4-") as tmp:
-        tmp = Path(tmp)
+        tmp = Path(args.keep) if args.keep else Path(tmp)
         field = write_synthetic_field(tmp / "field", seed=args.seed, size_m=(width, height))
         model = write_excess_green_model(tmp / "exg.onnx")
         for speed in speeds:
-            with lockstep_bridge(field) as bridge:
+            params = tuple(f for p in args.builtin_param for f in ("--param", p))
+            with lockstep_bridge(field, params) as bridge:
                 builtin = fly(field, model, tmp / f"builtin-{speed:g}", speed, bridge.connect, bridge.camera)
             px4 = fly_px4(
                 field,
@@ -154,14 +168,15 @@ def main() -> int:
     print(
         f"bench_px4_vs_bridge: {args.size} m synthetic field (seed {args.seed}), constant speed, PX4 SIH at speed factor {args.speed_factor:g}; {cpu_name()}"
     )
-    print(f"  {'nominal':>8} {'flight time (s)':>26} {'mean ground speed (m/s)':>30}")
-    print(f"  {'m/s':>8} {'built-in':>9} {'PX4':>7} {'diff %':>8} {'built-in':>10} {'PX4':>7} {'diff':>7}")
+    print(f"  {'':8} {'flight time (s)':^26} {'to the 1st waypoint (s)':^26} {'mean ground speed (m/s)':^26}")
+    header = f"{'built-in':>9} {'PX4':>7} {'diff':>8}"
+    print(f"  {'nominal':>8} {header} {header} {header}")
     for speed, builtin, px4 in rows:
-        tb, tp = builtin["flight_time_s"], px4["flight_time_s"]
-        vb, vp = builtin["mean_speed_mps"], px4["mean_speed_mps"]
-        print(
-            f"  {speed:>8g} {tb:>9.1f} {tp:>7.1f} {100 * (tb - tp) / tp:>+8.1f} {vb:>10.2f} {vp:>7.2f} {vb - vp:>+7.2f}"
-        )
+        cells = []
+        for key, digits in (("flight_time_s", 1), ("to_first_waypoint_s", 1), ("mean_speed_mps", 2)):
+            b, x = builtin[key], px4[key]
+            cells.append(f"{b:>9.{digits}f} {x:>7.{digits}f} {b - x:>+8.{digits}f}")
+        print(f"  {speed:>8g} {' '.join(cells)}")
     return 0
 
 

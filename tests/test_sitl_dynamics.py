@@ -356,3 +356,24 @@ def test_a_battery_sized_in_minutes_lasts_them_in_hover():
         state = step(state, hover, Limits(), Environment(), 0.02)
     used = state.battery_used_mah / battery_capacity_mah(minutes)
     assert used == pytest.approx(1.0 / minutes, rel=0.02)
+
+
+def test_with_drag_the_velocity_loop_lags_the_trajectory_then_takes_the_lag_back():
+    """SIH_KDV > 0: PX4's velocity loop (P 1.8, I 0.4) against linear drag. On a long straight leg the flown
+    speed falls behind the commanded 3 m/s while it accelerates, then the integral brings it back; without
+    drag the vehicle flies its trajectory exactly (the default)."""
+    sp = Setpoint(target_north=500.0, target_east=0.0, target_alt=10.0, cruise_speed=3.0)
+    flown = {}
+    for drag in (0.0, 0.85):
+        state, limits = PhysicalState(motors_on=True, alt=10.0), Limits(drag_per_s=drag)
+        speeds = []
+        for _ in range(1500):  # 30 s
+            state = step(state, sp, limits, Environment(), 0.02)
+            speeds.append(state.speed)
+        flown[drag] = speeds
+    exact, lagging = flown[0.0], flown[0.85]
+    assert exact[250] == pytest.approx(3.0)  # 5 s in: at the commanded speed
+    assert lagging[250] < 2.8  # behind it while the integral builds
+    assert max(lagging) < 3.0 + 0.05 and lagging[-1] == pytest.approx(
+        3.0, abs=0.05
+    )  # then back, no overshoot

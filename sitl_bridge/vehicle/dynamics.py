@@ -43,6 +43,12 @@ class Limits:
     jerk: float = 4.0  # MPC_JERK_AUTO
     yaw_rate: float = math.radians(45.0)  # MPC_YAWRAUTO_MAX
     battery_mah: float = 5000.0  # BAT1_CAPACITY
+    # PX4's horizontal velocity loop against the airframe's linear drag (SIH_KDV / SIH_MASS, 1/s): with no
+    # drag the vehicle flies its trajectory exactly; with drag it lags it, and the loop's integral takes
+    # the lag back over seconds, as PX4 on SIH does on a survey leg.
+    vel_p: float = 1.8  # MPC_XY_VEL_P_ACC
+    vel_i: float = 0.4  # MPC_XY_VEL_I_ACC
+    drag_per_s: float = 0.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -80,6 +86,10 @@ class PhysicalState:
     alt: float = 0.0
     vel_north_cmd: float = 0.0  # the position controller's ground velocity (the gusts come on top)
     vel_east_cmd: float = 0.0
+    lag_north: float = 0.0  # the velocity loop's tracking error (command - flown), m/s (Limits.drag_per_s)
+    lag_east: float = 0.0
+    lag_int_north: float = 0.0  # and its integral, m
+    lag_int_east: float = 0.0
     acc_north: float = 0.0
     acc_east: float = 0.0
     course: float = 0.0  # direction of the ground velocity
@@ -99,15 +109,15 @@ class PhysicalState:
 
     @property
     def vel_north(self) -> float:
-        return self.vel_north_cmd + GUST_REJECTION * self.gust_north
+        return self.vel_north_cmd - self.lag_north + GUST_REJECTION * self.gust_north
 
     @property
     def vel_east(self) -> float:
-        return self.vel_east_cmd + GUST_REJECTION * self.gust_east
+        return self.vel_east_cmd - self.lag_east + GUST_REJECTION * self.gust_east
 
     @property
     def speed(self) -> float:
-        return math.hypot(self.vel_north_cmd, self.vel_east_cmd)
+        return math.hypot(self.vel_north_cmd - self.lag_north, self.vel_east_cmd - self.lag_east)
 
     @property
     def ground_speed(self) -> float:
@@ -267,12 +277,23 @@ def step(
     else:
         gust_n = gust_e = 0.0
 
-    vn = vel_n + GUST_REJECTION * gust_n
-    ve = vel_e + GUST_REJECTION * gust_e
+    # The velocity loop: e' = -P e - I z + k v, z' = e (the trajectory's acceleration is fed forward).
+    lag_n, lag_e, int_n, int_e = state.lag_north, state.lag_east, state.lag_int_north, state.lag_int_east
+    if limits.drag_per_s > 0.0 and not grounded:
+        k, gain_p, gain_i = limits.drag_per_s, limits.vel_p, limits.vel_i
+        lag_n += (-gain_p * lag_n - gain_i * int_n + k * (vel_n - lag_n)) * dt
+        lag_e += (-gain_p * lag_e - gain_i * int_e + k * (vel_e - lag_e)) * dt
+        int_n += lag_n * dt
+        int_e += lag_e * dt
+    elif grounded:
+        lag_n = lag_e = int_n = int_e = 0.0
+    flown_n, flown_e = vel_n - lag_n, vel_e - lag_e
+    vn = flown_n + GUST_REJECTION * gust_n
+    ve = flown_e + GUST_REJECTION * gust_e
     north = state.north + vn * dt
     east = state.east + ve * dt
-    speed = math.hypot(vel_n, vel_e)
-    course = math.atan2(vel_e, vel_n) if speed > 1e-6 else state.course
+    speed = math.hypot(flown_n, flown_e)
+    course = math.atan2(flown_e, flown_n) if speed > 1e-6 else state.course
 
     # Heading: toward the course (or the fixed yaw) at the auto yaw rate; hold it when hovering.
     if sp.yaw is not None:
@@ -308,6 +329,10 @@ def step(
         alt=alt,
         vel_north_cmd=vel_n,
         vel_east_cmd=vel_e,
+        lag_north=lag_n,
+        lag_east=lag_e,
+        lag_int_north=int_n,
+        lag_int_east=int_e,
         acc_north=acc_n,
         acc_east=acc_e,
         course=course,

@@ -153,6 +153,16 @@ PX4_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec(
         name="BAT1_CAPACITY", default=5000.0, minimum=100.0, maximum=100000.0, doc="battery capacity, mAh"
     ),
+    ParamSpec(
+        name="SIH_KDV",
+        default=0.0,
+        minimum=0.0,
+        maximum=10.0,
+        doc="linear drag per unit mass, 1/s, against which PX4's velocity loop (MPC_XY_VEL_P_ACC, "
+        "MPC_XY_VEL_I_ACC) tracks: PX4 SIH's SIH_KDV / SIH_MASS; 0 flies the trajectory exactly",
+    ),
+    ParamSpec(name="MPC_XY_VEL_P_ACC", default=1.8, minimum=1.2, maximum=5.0, doc="velocity loop P, 1/s"),
+    ParamSpec(name="MPC_XY_VEL_I_ACC", default=0.4, minimum=0.0, maximum=60.0, doc="velocity loop I, 1/s^2"),
     ParamSpec(name="BAT1_N_CELLS", default=4, param_type=PARAM_INT32, minimum=1, maximum=14, doc="cells"),
     ParamSpec(name="MAV_SYS_ID", default=1, param_type=PARAM_INT32, minimum=1, maximum=250, doc="system id"),
     ParamSpec(

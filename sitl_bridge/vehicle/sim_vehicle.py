@@ -91,6 +91,9 @@ class SimVehicle:
             jerk=p["MPC_JERK_AUTO"],
             yaw_rate=math.radians(p["MPC_YAWRAUTO_MAX"]),
             battery_mah=p["BAT1_CAPACITY"],
+            vel_p=p["MPC_XY_VEL_P_ACC"],
+            vel_i=p["MPC_XY_VEL_I_ACC"],
+            drag_per_s=p["SIH_KDV"],
         )
 
     def true_position(self) -> tuple[float, float, float]:
