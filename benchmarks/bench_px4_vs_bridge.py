@@ -23,19 +23,13 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from benchmarks._sitl import lockstep_bridge  # noqa: E402
+from benchmarks.bench_live_view import cpu_name  # noqa: E402
 from companion.log.flight_log import read_flight_log  # noqa: E402
 from ground_tools.scoring.mosaic_score import flight_summary  # noqa: E402
 from ground_tools.training.export import write_excess_green_model  # noqa: E402
 from mission.synth import write_synthetic_field  # noqa: E402
 
 FLY_TIMEOUT_S = 900.0
-
-
-def cpu_name() -> str:
-    for line in Path("/proc/cpuinfo").read_text().splitlines():
-        if line.startswith("model name"):
-            return f"{line.split(':', 1)[1].strip()}, {os.cpu_count()} cores"
-    return f"{os.cpu_count()} cores"
 
 
 def fly(field: Path, model: Path, log: Path, speed: float, connect: str, camera: str) -> dict:
