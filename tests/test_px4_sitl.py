@@ -115,6 +115,13 @@ def test_ports_already_taken_are_a_one_line_error(px4_field, tmp_path):
         taken.bind(("127.0.0.1", 19410 + 7))  # instance 7's truth link
         done = sitl_px4(px4_field, "--instance", "7", px4_sitl=folder, workdir=tmp_path / "run")
     one_line_error(done, "UDP port 19417 is already taken")
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as camera:  # the camera's, before PX4 starts
+        camera.bind(("127.0.0.1", 0))
+        port = camera.getsockname()[1]
+        done = sitl_px4(
+            px4_field, "--camera", f"tcp://127.0.0.1:{port}", px4_sitl=folder, workdir=tmp_path / "run2"
+        )
+    one_line_error(done, f"TCP port {port} is already taken")
 
 
 def test_flags_px4_has_no_use_for_are_refused(px4_field, tmp_path):

@@ -14,6 +14,7 @@ from ground_tools.scoring.tiled_segmentation import SegmenterLike
 from mission.errors import UserError
 from mission.files import atomic_path, write_json_atomic
 from mission.progress import ProgressCallback, no_progress
+from overfomo.evaluation.battery import field_battery_minutes, slowest_speed
 from overfomo.evaluation.paths import EvalPaths
 from overfomo.evaluation.processes import StageError
 from overfomo.evaluation.report import write_evaluation_report
@@ -83,6 +84,9 @@ def _run_evaluation(
     specs = flight_specs(config, names)
     done = [s for s in specs if paths.result(s).is_file()]
     pending = [s for s in specs if not paths.result(s).is_file()]
+    if fly is None:  # each field's battery, or the field no battery flies named before any flight
+        for name in dict.fromkeys(s.field for s in pending):
+            field_battery_minutes(fields[name], name, slowest_speed(config))
     if pending and segmenter is None and config.ray is None:  # a Ray task loads its own
         from companion.perception.segmenter import load_segmenter
         from ground_tools.scoring.score import scoring_backend

@@ -15,6 +15,7 @@ from pathlib import Path
 from ground_tools.scoring.score import ScoreRun, run_score
 from ground_tools.scoring.tiled_segmentation import SegmenterLike
 from mission.progress import ProgressCallback, no_progress
+from overfomo.evaluation.battery import field_battery_minutes, slowest_speed
 from overfomo.evaluation.paths import EvalPaths
 from overfomo.evaluation.processes import PortAllocator, SitlFlight, StageError, overfomo_command, run_child
 from overfomo.evaluation.specs import (
@@ -228,7 +229,11 @@ def fly_in_sitl(spec: FlightSpec, ctx: EvalContext) -> Path:
         model=ctx.config.model,
         blur=not spec.ideal,
         flight_timeout_s=ctx.config.flight_timeout_s,
-        extra_sitl_args=[a for p in ctx.config.sitl_params for a in ("--param", p)],
+        extra_sitl_args=[
+            "--battery-minutes",
+            f"{field_battery_minutes(ctx.fields[spec.field], spec.field, slowest_speed(ctx.config)):g}",
+            *(a for p in ctx.config.sitl_params for a in ("--param", p)),
+        ],
         oracle_field=ctx.fields[spec.field] if method.law == "oracle" else None,
         gps_noise_m=ctx.config.gps_noise_m,
         seed=gnss_seed(spec.field),

@@ -110,9 +110,10 @@ def px4_environment(config: Px4SihConfig) -> dict[str, str]:
     return env
 
 
-def start_px4(config: Px4SihConfig) -> SitlProcess:
+def start_px4(config: Px4SihConfig, *, tcp_ports: tuple[int, ...] = ()) -> SitlProcess:
     """PX4 started and ready for take-off, or a UserError (and nothing left running): a folder without PX4,
-    ports taken, a px4 that exits at start, or one not ready within its timeout."""
+    ports taken (PX4's, and `tcp_ports` of the caller's), a px4 that exits at start, or one not ready within
+    its timeout."""
     check_sitl_dir(config.sitl_dir)
     if not 0 <= config.instance <= MAX_INSTANCE:
         raise UserError(
@@ -121,7 +122,7 @@ def start_px4(config: Px4SihConfig) -> SitlProcess:
     if not (config.speed_factor > 0 and config.battery_minutes > 0):
         raise UserError("--speedup and --battery-minutes must be positive")
     ports = config.ports
-    check_ports_free(udp=(*ports.bound_by_px4, ports.truth_remote))
+    check_ports_free(udp=(*ports.bound_by_px4, ports.truth_remote), tcp=tcp_ports)
     sitl_dir = Path(config.sitl_dir).resolve()
     process = SitlProcess(
         [str(sitl_dir / "bin" / "px4"), "-d", "-i", str(config.instance), str(sitl_dir / "etc")],
@@ -130,5 +131,9 @@ def start_px4(config: Px4SihConfig) -> SitlProcess:
         log_name="px4.log",
         name="PX4 SITL",
     ).start()
-    process.wait_for_line(READY_LINE, config.ready_timeout_s)
+    try:
+        process.wait_for_line(READY_LINE, config.ready_timeout_s)
+    except BaseException:  # Ctrl-C while it boots, too: nothing left running
+        process.stop()
+        raise
     return process

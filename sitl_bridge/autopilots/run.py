@@ -79,7 +79,7 @@ class Px4SihRun:
         )
 
     def run(self) -> int:
-        self.process = start_px4(self.px4_config)
+        self.process = start_px4(self.px4_config, tcp_ports=(self.server.port,) if self.server.port else ())
         try:
             asyncio.run(self._serve())
         finally:
