@@ -214,6 +214,15 @@ def test_the_home_row_is_recognised_and_only_it(waypoints):
     all_absolute = [replace(item, frame=mavlink.MAV_FRAME_GLOBAL) for item in uploaded]
     assert not is_wpl_home_row(all_absolute)  # a mission flown in absolute altitudes throughout
     assert not is_wpl_home_row(uploaded[:1])
+    # PX4 SITL handed MAVProxy's upload back with the _INT frames: the home row as MAV_FRAME_GLOBAL_INT (5),
+    # the waypoints as MAV_FRAME_GLOBAL_RELATIVE_ALT_INT (6), commands as MAV_FRAME_MISSION (2)
+    int_frames = {
+        mavlink.MAV_FRAME_GLOBAL: mavlink.MAV_FRAME_GLOBAL_INT,
+        mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT: mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT,
+    }
+    as_px4_returns = [replace(item, frame=int_frames.get(item.frame, item.frame)) for item in uploaded]
+    assert as_px4_returns[0].frame == mavlink.MAV_FRAME_GLOBAL_INT and is_wpl_home_row(as_px4_returns)
+    assert not is_wpl_home_row([replace(item, frame=mavlink.MAV_FRAME_GLOBAL_INT) for item in uploaded])
 
 
 def test_the_home_row_never_makes_a_far_mission_look_local(waypoints):

@@ -25,20 +25,25 @@ def to_mavsdk_item(item: MissionItem, mission_type: int = mavlink.MAV_MISSION_TY
     return RawMissionItem(**item_to_wire(item), mission_type=mission_type)
 
 
+# Frames whose altitude is above mean sea level, in the float and the _INT spelling.
+ABSOLUTE_FRAMES = frozenset({mavlink.MAV_FRAME_GLOBAL, mavlink.MAV_FRAME_GLOBAL_INT})
+
+
 def is_wpl_home_row(items: list) -> bool:
     """Is item 0 a QGC WPL file's home row, uploaded as a mission item (MAVProxy's `wp load`, and other
     ground stations that follow ArduPilot's convention, send row 0 too)? Its signature: a NAV_WAYPOINT in
     MAV_FRAME_GLOBAL (absolute altitude, where every other position of such a file is relative) before the
     rest of the mission. PX4 would fly to it, at that absolute altitude (often 0 m): it is not a survey
-    waypoint, and the mission starts after it."""
+    waypoint, and the mission starts after it. PX4 hands the mission back with the _INT frames
+    (MAV_FRAME_GLOBAL_INT for the home row: PX4 SITL, 2026-12-22), which mean the same."""
     if len(items) < 2:
         return False
     first = items[0]
     return (
         int(first.seq) == 0
         and int(first.command) == mavlink.MAV_CMD_NAV_WAYPOINT
-        and int(first.frame) == mavlink.MAV_FRAME_GLOBAL
-        and any(int(item.frame) != mavlink.MAV_FRAME_GLOBAL for item in items[1:])
+        and int(first.frame) in ABSOLUTE_FRAMES
+        and any(int(item.frame) not in ABSOLUTE_FRAMES for item in items[1:])
     )
 
 
