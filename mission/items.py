@@ -46,6 +46,8 @@ GLOBAL_FRAMES = frozenset(
         MAV_FRAME_GLOBAL_TERRAIN_ALT_INT,
     }
 )
+# Of those, the frames whose altitude is above mean sea level (the float and the _INT spelling).
+ABSOLUTE_ALT_FRAMES = frozenset({MAV_FRAME_GLOBAL, MAV_FRAME_GLOBAL_INT})
 _INT_FIELDS = ("seq", "frame", "command", "current", "autocontinue", "x", "y")
 _FLOAT_FIELDS = ("param1", "param2", "param3", "param4", "z")
 

@@ -51,7 +51,7 @@ from companion.link.mavsdk_native import CommandFailed
 from companion.link.mission_transfer import download_vehicle_mission, to_mavsdk_item, upload_and_verify
 from companion.link.signing import SigningRouter, mavutil_address
 from companion.link.vehicle_link import LinkConfig, LinkError, VehicleLink, check_connection_url
-from companion.log.flight_log import check_log_folder
+from companion.log.flight_log import FlightLogWriter, check_log_folder
 from companion.perception.segmenter import Segmenter, load_segmenter
 from mission.errors import UserError
 from mission.signing_key import load_signing_key
@@ -191,7 +191,6 @@ def _open_log(
     *,
     gnss_accuracy_m: float | None = None,
 ):
-    from companion.log.flight_log import FlightLogWriter
     from companion.log.metadata import flight_metadata
 
     return FlightLogWriter(

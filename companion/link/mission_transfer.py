@@ -14,7 +14,7 @@ from typing import Protocol
 from pymavlink.dialects.v20 import common as mavlink
 
 from companion.link.vehicle_link import CommandFailed, LinkError
-from mission.items import MissionItem, item_to_wire
+from mission.items import ABSOLUTE_ALT_FRAMES, MissionItem, item_to_wire
 
 
 def to_mavsdk_item(item: MissionItem, mission_type: int = mavlink.MAV_MISSION_TYPE_MISSION):
@@ -23,10 +23,6 @@ def to_mavsdk_item(item: MissionItem, mission_type: int = mavlink.MAV_MISSION_TY
     from mavsdk.plugins.mission_raw import MissionItem as RawMissionItem
 
     return RawMissionItem(**item_to_wire(item), mission_type=mission_type)
-
-
-# Frames whose altitude is above mean sea level, in the float and the _INT spelling.
-ABSOLUTE_FRAMES = frozenset({mavlink.MAV_FRAME_GLOBAL, mavlink.MAV_FRAME_GLOBAL_INT})
 
 
 def is_wpl_home_row(items: list) -> bool:
@@ -42,8 +38,8 @@ def is_wpl_home_row(items: list) -> bool:
     return (
         int(first.seq) == 0
         and int(first.command) == mavlink.MAV_CMD_NAV_WAYPOINT
-        and int(first.frame) in ABSOLUTE_FRAMES
-        and any(int(item.frame) not in ABSOLUTE_FRAMES for item in items[1:])
+        and int(first.frame) in ABSOLUTE_ALT_FRAMES
+        and any(int(item.frame) not in ABSOLUTE_ALT_FRAMES for item in items[1:])
     )
 
 

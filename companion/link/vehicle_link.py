@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 from companion.link.geotag import Geotag, PositionHistory, VehicleClock, parse_global_position_int
 from companion.link.mavsdk_native import CommandFailed, NativeCalls, route_mavsdk_logs, settle
-from companion.link.vehicle_state import VehicleState
+from companion.link.vehicle_state import CLOCK_RESTART_S, VehicleState
 from mission.errors import UnreachableError, UserError
 
 log = logging.getLogger(__name__)
@@ -243,7 +243,7 @@ class VehicleLink:
                     log.debug("unusable GLOBAL_POSITION_INT: %s", exc)
                     continue
                 latest = self.positions.latest
-                if latest is not None and sample.t < latest.t - 5.0:
+                if latest is not None and sample.t < latest.t - CLOCK_RESTART_S:
                     self.state.reboots += 1
                     self._on_event(
                         "vehicle_rebooted",

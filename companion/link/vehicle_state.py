@@ -25,8 +25,8 @@ def gnss_accuracy_m(gps_raw_int: dict) -> float | None:
     return h_acc / 1000.0 if h_acc > 0 else None
 
 
-# A report this far behind the vehicle's clock is a restart, not a late message (as companion.link reads
-# GLOBAL_POSITION_INT's time going back).
+# A report this far behind the vehicle's clock is a restart, not a late message (companion.link counts a
+# GLOBAL_POSITION_INT going back this far as an autopilot restart).
 CLOCK_RESTART_S = 5.0
 
 

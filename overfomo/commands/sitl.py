@@ -9,11 +9,11 @@ import sys
 
 from mission.errors import UserError
 from overfomo.commands._args import EXAMPLE_LAT_LON, positive_number, split_numbers
+from sitl_bridge.autopilots.px4 import DEFAULT_BATTERY_MINUTES, DEFAULT_READY_TIMEOUT_S
 
 DEFAULT_MAVLINK = "udpout://127.0.0.1:14540"
 DEFAULT_CAMERA = "tcp://127.0.0.1:5600"
 AUTOPILOTS = ("builtin", "px4-sih")
-DEFAULT_BATTERY_MINUTES = 25.0  # sitl_bridge.autopilots.px4's, without importing it for --help
 
 
 def parse_home(text: str) -> tuple[float, float, float | None]:
@@ -98,7 +98,7 @@ def register(subparsers) -> None:
     parser.add_argument(
         "--ready-timeout",
         metavar="SECONDS",
-        help="with px4-sih: how long PX4 may take to be ready for take-off (default 60)",
+        help=f"with px4-sih: how long PX4 may take to be ready for take-off (default {DEFAULT_READY_TIMEOUT_S:g})",
     )
     parser.add_argument(
         "--px4-workdir",
@@ -222,19 +222,37 @@ def run(args: argparse.Namespace) -> int:
     if args.autopilot == "px4-sih":
         return run_px4_sih(args)
     for flag in ("px4_sitl", "px4_workdir", "ready_timeout"):
-        if getattr(args, flag) is not None and not (
-            flag == "px4_sitl" and args.px4_sitl == os.environ.get("OVERFOMO_PX4_SITL")
-        ):
+        if getattr(args, flag) is not None:
             raise UserError(f"--{flag.replace('_', '-')} is for --autopilot px4-sih")
+    if args.instance != 0:
+        raise UserError("--instance is for --autopilot px4-sih")
     return run_builtin(args)
+
+
+def camera_model(args: argparse.Namespace):
+    """The camera both vehicles carry: mission.camera.CameraModel, at --frame-rate."""
+    from dataclasses import replace
+
+    from mission.camera import CameraModel
+
+    camera = CameraModel()
+    if args.frame_rate:
+        camera = replace(camera, frame_rate_hz=positive_number(args.frame_rate, "--frame-rate"))
+    return camera
+
+
+def battery_minutes(args: argparse.Namespace) -> float:
+    return (
+        positive_number(args.battery_minutes, "--battery-minutes")
+        if args.battery_minutes
+        else DEFAULT_BATTERY_MINUTES
+    )
 
 
 def run_px4_sih(args: argparse.Namespace) -> int:
     import tempfile
-    from dataclasses import replace
     from pathlib import Path
 
-    from mission.camera import CameraModel
     from mission.frame_stream import parse_tcp_url
     from sitl_bridge.autopilots.px4 import Px4SihConfig, check_sitl_dir
     from sitl_bridge.autopilots.run import Px4SihRun, RealSitlConfig
@@ -250,9 +268,7 @@ def run_px4_sih(args: argparse.Namespace) -> int:
         from mission.field import load_field_dir
 
         home = (*load_field_dir(args.field).field.default_home, None)
-    camera = CameraModel()
-    if args.frame_rate:
-        camera = replace(camera, frame_rate_hz=positive_number(args.frame_rate, "--frame-rate"))
+    camera = camera_model(args)
     try:
         parse_tcp_url(args.camera)
     except ValueError as exc:
@@ -266,13 +282,11 @@ def run_px4_sih(args: argparse.Namespace) -> int:
         home=(home[0], home[1], home[2] if home[2] is not None else 100.0),
         instance=args.instance,
         speed_factor=positive_number(args.speedup, "--speedup") if args.speedup else 1.0,
-        battery_minutes=positive_number(args.battery_minutes, "--battery-minutes")
-        if args.battery_minutes
-        else DEFAULT_BATTERY_MINUTES,
+        battery_minutes=battery_minutes(args),
         params=dict(parse_param(p) for p in args.param),
         ready_timeout_s=positive_number(args.ready_timeout, "--ready-timeout")
         if args.ready_timeout
-        else 60.0,
+        else DEFAULT_READY_TIMEOUT_S,
     )
     config = RealSitlConfig(
         field_dir=Path(args.field),
@@ -293,9 +307,6 @@ def run_px4_sih(args: argparse.Namespace) -> int:
 
 
 def run_builtin(args: argparse.Namespace) -> int:
-    from dataclasses import replace
-
-    from mission.camera import CameraModel
     from sitl_bridge.bridge import Bridge, BridgeConfig
     from sitl_bridge.clock import ClockMode
     from sitl_bridge.vehicle.faults import parse_fault
@@ -311,9 +322,7 @@ def run_builtin(args: argparse.Namespace) -> int:
         gps_noise = math.nan
     if not (math.isfinite(gps_noise) and gps_noise >= 0):
         raise UserError(f"--gps-noise must be a non-negative number of metres, got {args.gps_noise!r}")
-    camera = CameraModel()
-    if args.frame_rate:
-        camera = replace(camera, frame_rate_hz=positive_number(args.frame_rate, "--frame-rate"))
+    camera = camera_model(args)
     if args.lockstep:
         mode, speedup = ClockMode.LOCKSTEP, None
     elif args.speedup:
@@ -322,9 +331,8 @@ def run_builtin(args: argparse.Namespace) -> int:
         mode, speedup = ClockMode.REALTIME, None
     from sitl_bridge.vehicle.dynamics import battery_capacity_mah
 
-    minutes = positive_number(args.battery_minutes, "--battery-minutes") if args.battery_minutes else None
     params = dict(parse_param(p) for p in args.param)
-    params.setdefault("BAT1_CAPACITY", battery_capacity_mah(minutes or DEFAULT_BATTERY_MINUTES))
+    params.setdefault("BAT1_CAPACITY", battery_capacity_mah(battery_minutes(args)))
     config = BridgeConfig(
         field_dir=args.field,
         home=(home[0], home[1]) if home else None,

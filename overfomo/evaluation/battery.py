@@ -10,8 +10,8 @@ import math
 from pathlib import Path
 
 from mission.errors import UserError
+from sitl_bridge.autopilots.px4 import DEFAULT_BATTERY_MINUTES  # `overfomo sitl`'s, for both vehicles
 
-DEFAULT_BATTERY_MINUTES = 25.0  # `overfomo sitl`'s: a survey multicopter's endurance
 MAX_BATTERY_MINUTES = 60.0  # beyond: no multicopter a crew flies a survey with
 SURVEY_MARGIN = 1.25  # the predicted survey time's own error (corners, the law's slow frames)
 OVERHEAD_S = 120.0  # take-off, climb, the way to the first waypoint and home, the landing

@@ -118,8 +118,6 @@ class TruePoseCamera(asyncio.DatagramProtocol):
         self.latest: TruthSample | None = None
         self.armed: bool | None = None  # from the autopilot's HEARTBEAT on the same link
         self.frames_taken = 0
-        self.frames_skipped = 0  # instants passed while the previous frame was still rendering
-        self.changed = asyncio.Event()
         self._next_t: float | None = None
         self._clock_s: float | None = None
         self._rendering = False
@@ -144,7 +142,6 @@ class TruePoseCamera(asyncio.DatagramProtocol):
 
     def _on_sample(self, sample: TruthSample) -> None:
         previous, self.latest = self.latest, sample
-        self.changed.set()
         interval = self.camera.frame_interval_s
         if previous is None or sample.t < previous.t:  # the first sample, or the simulator restarted
             self._next_t = (math.floor(sample.t / interval) + 1) * interval
@@ -156,8 +153,7 @@ class TruePoseCamera(asyncio.DatagramProtocol):
         at = interpolate(previous, sample, instant)
         if at.alt < AIRBORNE_ALT_M:
             return
-        if self._rendering:
-            self.frames_skipped += 1
+        if self._rendering:  # the previous frame still renders: this instant is skipped
             return
         self._rendering = True
         asyncio.get_running_loop().create_task(self._take(at))

@@ -20,7 +20,7 @@ from sitl_bridge.autopilots.process import SitlProcess, check_ports_free
 SIH_MODEL = "sihsim_quadx"  # airframe 10040, chosen by PX4_SIM_MODEL
 READY_LINE = r"Ready for takeoff!"
 MAX_INSTANCE = 9  # PX4's rc script moves the ports by the instance up to 9; beyond, they overlap
-DEFAULT_BATTERY_MINUTES = 25.0  # a survey multicopter's endurance
+DEFAULT_BATTERY_MINUTES = 25.0  # a survey multicopter's endurance: `overfomo sitl`'s for both vehicles
 DEFAULT_READY_TIMEOUT_S = 60.0  # boot, GPS and EKF: about 6 s of wall time at speed factor 1
 
 

@@ -114,9 +114,10 @@ class Px4SihRun:
         if self.on_ready is not None:
             self.on_ready(self.ready_line())
         took_off = False
+        stopped = asyncio.ensure_future(stop.wait())
         try:
             while not stop.is_set():
-                await asyncio.wait({asyncio.ensure_future(stop.wait())}, timeout=POLL_S)
+                await asyncio.wait({stopped}, timeout=POLL_S)
                 if not self.process.running():
                     self._end(1, f"PX4 SITL exited during the run: {self.process.log_tail()}")
                     return
@@ -126,7 +127,7 @@ class Px4SihRun:
                 took_off = took_off or latest.alt > AIRBORNE_ALT_M
                 if self.config.exit_on_landed and took_off and self.camera.armed is False:
                     # PX4 disarms a second or two after it lands; its clients hear it at its heartbeat rate
-                    await asyncio.wait({asyncio.ensure_future(stop.wait())}, timeout=LINGER_S)
+                    await asyncio.wait({stopped}, timeout=LINGER_S)
                     self._end(0, "landed and disarmed")
                     return
                 if self.config.max_sim_time_s is not None and latest.t >= self.config.max_sim_time_s:
@@ -134,6 +135,7 @@ class Px4SihRun:
                     return
             self._end(0, "stopped")
         finally:
+            stopped.cancel()
             transport.close()
             await self.server.close()
 
