@@ -126,11 +126,13 @@ class GreennessSegmenter:
         return probs.astype(np.float32)
 
 
-def degrade_geotags(log: Path, *, sigma_m: float, seed: int = 0, time_constant_s: float = 10.0) -> Path:
+def degrade_geotags(
+    log: Path, *, sigma_m: float, seed: int = 0, time_constant_s: float = 10.0, heading_bias_deg: float = 0.0
+) -> Path:
     """Give a simulated flight log's geotags the GNSS error a real receiver has, as the bridge's `--gps-noise`
-    makes it (a first-order Gauss-Markov wander per axis, `sigma_m` standard deviation), keeping the exact
-    position as `true_lat` / `true_lon` / `true_alt` / `true_yaw`, the keys the companion logs from the
-    bridge's camera header."""
+    makes it (a first-order Gauss-Markov wander per axis, `sigma_m` standard deviation), and the heading a
+    bias `heading_bias_deg`, keeping the exact pose as `true_lat` / `true_lon` / `true_alt` / `true_yaw`, the
+    keys the companion logs from the bridge's camera header."""
     import json
 
     from pyproj import Geod
@@ -152,5 +154,6 @@ def degrade_geotags(log: Path, *, sigma_m: float, seed: int = 0, time_constant_s
         lon, lat, _ = geod.fwd(record["lon"], record["lat"], 90.0, float(error[0]))
         lon, lat, _ = geod.fwd(lon, lat, 0.0, float(error[1]))
         record["lat"], record["lon"] = lat, lon
+        record["yaw"] = (record["yaw"] + heading_bias_deg) % 360.0
     path.write_text("".join(json.dumps(r) + "\n" for r in records))
     return log

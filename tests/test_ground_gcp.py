@@ -125,9 +125,12 @@ def test_ground_control_points_remove_the_offset_the_geotags_share():
         east, north, _ = frame_to_ground(truth[k], W, H) @ pixel
         anchors.append(GroundAnchor(k, 200.0, 150.0, east, north))
     solved, _ = solve_poses(geotags, [], W, H, config, anchors)
-    for k in (0, 2):
-        assert solved[k].east == pytest.approx(truth[k].east, abs=0.002)
-        assert solved[k].north == pytest.approx(truth[k].north, abs=0.002)
+    for anchor in anchors:  # each marker's pixel onto its surveyed point; its frame within a centimetre
+        k = anchor.frame
+        east, north, _ = frame_to_ground(solved[k], W, H) @ np.array([anchor.x_px, anchor.y_px, 1.0])
+        assert (east, north) == pytest.approx((anchor.east, anchor.north), abs=0.002)
+        assert solved[k].east == pytest.approx(truth[k].east, abs=0.01)
+        assert solved[k].north == pytest.approx(truth[k].north, abs=0.01)
     assert solved[1].east - truth[1].east == pytest.approx(1.2, abs=1e-6)  # no match, no GCP: its geotag
 
 
@@ -145,6 +148,17 @@ def test_a_noisy_flight_registered_with_gcps_from_its_truth_lands_on_the_ground(
     # registration alone keeps the flight's mean GNSS error (tens of pixels); the GCPs take it out
     assert np.median(before) > 20
     assert np.median(after) <= 2.0 and np.percentile(after, 95) <= 4.0
+
+
+def test_a_heading_bias_like_px4s_ekf_is_taken_out_by_the_gcps(field, tmp_path):
+    # PX4 SITL's EKF heading was 3.7 deg off its truth for a whole survey: the matches cannot see a bias
+    # all frames share, so the heading prior must leave it to the ground control points
+    log = write_flight(tmp_path / "log", field, speed=2.0, blur=False)
+    biased = degrade_geotags(log, sigma_m=0.3, seed=5, heading_bias_deg=3.7)
+    gcps = gcps_from_truth(biased, markers=5, frames_per_marker=4, seed=1)
+    tied = stitch_log(biased, gnss_sigma_m=0.9, gcps=gcps)
+    after = placement_errors_px(tied.placements, CAMERA, tied.grid.crs)
+    assert np.median(after) <= 2.0 and np.percentile(after, 95) <= 4.0, np.median(after)
 
 
 def test_gcp_command_and_stitch_with_it(noisy_log, tmp_path):

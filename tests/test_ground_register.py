@@ -89,7 +89,7 @@ def test_the_solve_recovers_known_poses_from_noisy_geotags_and_exact_matches():
         )
         for p in truth
     ]
-    config = RegistrationConfig(gnss_sigma_m=1.5)
+    config = RegistrationConfig(gnss_sigma_m=1.5, yaw_sigma_deg=0.5)  # the headings' accuracy, as drawn
     pairs = candidate_pairs(noisy, W, H, margin_m=config.margin_m())
     assert len(pairs) >= len(truth)  # linked along and across the lanes
     points = np.array([[100.0, 100.0], [540.0, 100.0], [540.0, 380.0], [100.0, 380.0]])

@@ -285,3 +285,120 @@ def test_every_speed_commanded_on_px4_is_the_law_on_the_logged_metrics(px4_fligh
         checked += 1
     assert checked >= 10
     assert any(f["sent"] and f["ack_ms"] is not None for f in px4_flight["log"].frames)
+
+
+# --- the evaluation on PX4 -------------------------------------------------------------------------------
+
+
+def test_evaluate_on_px4_refuses_what_cannot_apply_before_any_flight(tmp_path):
+    from mission.errors import UserError
+    from overfomo.evaluation.specs import EvalConfig, RaySettings
+
+    folder = fake_px4(tmp_path / "px4", "exit 0")
+    for settings, message in (
+        ({"autopilot": "px4-sih", "px4_sitl": tmp_path}, "no executable bin/px4 there"),
+        ({"autopilot": "builtin", "speedup": 2.0}, "--px4-sitl and --speedup are for --autopilot px4-sih"),
+        ({"autopilot": "px4-sih", "px4_sitl": folder, "speedup": 0.0}, "--speedup must be in (0, 10]"),
+        ({"autopilot": "px4-sih", "px4_sitl": folder, "gps_noise_m": 1.0}, "PX4 SIH simulates its own GNSS"),
+        ({"autopilot": "px4-sih", "px4_sitl": folder, "ray": RaySettings()}, "--ray flies the built-in"),
+        ({"autopilot": "px4-sih", "px4_sitl": folder, "jobs": 11}, "at most 10 PX4 instances"),
+    ):
+        with pytest.raises(UserError) as refused:
+            EvalConfig(out=tmp_path / "eval", **settings).check()
+        assert message in str(refused.value)
+    done = run_cli(
+        "evaluate", "--autopilot", "px4-sih", "--px4-sitl", str(tmp_path), "--out", str(tmp_path / "e")
+    )
+    one_line_error(done, "no executable bin/px4 there")
+    assert not (tmp_path / "e").exists()
+
+
+def test_an_evaluation_folder_is_resumed_only_on_the_vehicle_it_was_flown_on(tmp_path):
+    import json
+
+    from mission.errors import UserError
+    from overfomo.evaluation.paths import EvalPaths
+    from overfomo.evaluation.runner import check_vehicle
+    from overfomo.evaluation.specs import EvalConfig
+
+    paths = EvalPaths(tmp_path / "eval")
+    (paths.out / "flights" / "field" / "stc-pa-3" / "log").mkdir(parents=True)  # flown before vehicle.json
+    px4 = EvalConfig(out=paths.out, autopilot="px4-sih", px4_sitl=fake_px4(tmp_path / "px4", "exit 0"))
+    px4.speedup = 4.0
+    with pytest.raises(
+        UserError, match="holds flights on the built-in vehicle; this run would fly px4-sih at"
+    ):
+        check_vehicle(px4, paths)
+    check_vehicle(EvalConfig(out=paths.out), paths)
+    assert json.loads(paths.vehicle.read_text()) == {"autopilot": "builtin", "speedup": 1.0}
+    other = EvalPaths(tmp_path / "other")
+    other.out.mkdir()
+    check_vehicle(px4, other)
+    with pytest.raises(UserError, match="holds flights on px4-sih at speed factor 4; this run would fly the"):
+        check_vehicle(EvalConfig(out=other.out), other)
+
+
+def test_flights_side_by_side_take_px4_instances_nothing_else_holds():
+    from overfomo.evaluation.processes import InstancePool, StageError
+
+    pool = InstancePool(3, usable=lambda instance: instance != 0)  # instance 0's ports: another PX4's
+    with pool.take() as first, pool.take() as second:
+        assert (first, second) == (1, 2)
+        with pytest.raises(StageError, match="no PX4 instance free"), pool.take():
+            pass
+    with pool.take() as again:
+        assert again == 1
+
+
+@NEEDS_PX4
+@pytest.mark.slow
+def test_evaluate_flies_px4_side_by_side_and_scores_it_like_the_builtin_vehicle(px4_field, tmp_path, model):
+    """`overfomo evaluate --autopilot px4-sih`: two flights at once on two PX4 instances, stitched with
+    ground control points (PX4's EKF geotags are decimetres and degrees off: the mosaic needs them, as a
+    real flight's does), and IoU near the built-in vehicle's over the same field."""
+    import json
+
+    common = [
+        "evaluate",
+        "--fields",
+        str(px4_field),
+        "--speeds",
+        str(NOMINAL),
+        "--methods",
+        "stc-pa",
+        "overfomo",
+        "--model",
+        str(model),
+        "--gcps",
+        "5",
+    ]
+    px4 = run_cli(
+        *common,
+        "--autopilot",
+        "px4-sih",
+        "--px4-sitl",
+        PX4_SITL,
+        "--speedup",
+        str(SPEED_FACTOR),
+        "--jobs",
+        "2",
+        "--out",
+        str(tmp_path / "px4"),
+        timeout=900,
+    )
+    assert px4.returncode == 0, px4.stdout[-2000:] + px4.stderr[-2000:]
+    builtin = run_cli(*common, "--jobs", "1", "--out", str(tmp_path / "builtin"), timeout=900)
+    assert builtin.returncode == 0, builtin.stdout[-2000:] + builtin.stderr[-2000:]
+    flights = sorted((tmp_path / "px4" / "flights").glob("*/*"))
+    instances = {(f / "sitl.log").read_text().split("--instance ")[1].split()[0] for f in flights}
+    assert len(flights) == 2 and len(instances) == 2  # both held an instance at once
+    rows = {
+        (vehicle, row["method"]): row
+        for vehicle in ("px4", "builtin")
+        for row in json.loads((tmp_path / vehicle / "results.json").read_text())["flights"]
+    }
+    for method in ("stc-pa", "overfomo"):
+        on_px4, on_builtin = rows["px4", method], rows["builtin", method]
+        assert on_px4["status"] == "ok" and on_px4["frames"] > 20
+        for cls in ("iou_crop", "iou_weed"):
+            assert on_px4[cls] == pytest.approx(on_builtin[cls], abs=0.1), (method, cls, on_px4, on_builtin)

@@ -10,7 +10,10 @@ DEFAULT_GNSS_SIGMA_M = 2.0  # a GNSS receiver without RTK: 1 to 3 m
 @dataclass(frozen=True, kw_only=True)
 class RegistrationConfig:
     gnss_sigma_m: float = DEFAULT_GNSS_SIGMA_M  # the geotags' horizontal accuracy (1 sigma, per axis)
-    yaw_sigma_deg: float = 1.0  # the heading's accuracy (EKF); it sets the block's rotation: GNSS barely can
+    # The heading's accuracy (EKF). It sets the block's rotation where GNSS barely can, so it must not be
+    # optimistic: PX4 SITL's EKF heading was 3.7 deg off its truth (sd 2.4) through a survey, and at 1 deg
+    # the solve kept that bias and turned the whole mosaic by it (35 px off even with 5 GCPs; 1 px at 5 deg).
+    yaw_sigma_deg: float = 5.0
     scale_sigma: float = 0.02  # the altitude's relative accuracy (barometer: 20 cm at 10 m)
     match_sigma_px: float = 1.0  # a verified match's accuracy
     gcp_sigma_m: float = 0.03  # a ground control point's: surveyed by RTK, clicked in the frame

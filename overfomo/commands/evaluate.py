@@ -9,12 +9,13 @@ from pathlib import Path
 
 from mission.errors import UserError
 from overfomo.commands._args import parse_size
+from sitl_bridge.autopilots import AUTOPILOTS
 
 DESCRIPTION = """\
 Run the paper's evaluation (section 4): for every field, nominal speed and method, plan the coverage path,
-fly it in the SITL bridge in lockstep (several flights in parallel, each on its own ports), stitch the frames,
-segment the mosaic and score it (IoU crop and weed, flight time, coverage, SSIM); with --ideal also STC-PA at
-2 m/s without blur per field. Results: OUT/results.csv, OUT/results.json, OUT/figures/ and OUT/report.md.
+fly it in the SITL bridge in lockstep or, with --autopilot px4-sih, on real PX4 SITL (several flights in
+parallel, each on its own ports), stitch the frames, segment the mosaic and score it (IoU crop and weed,
+flight time, coverage, SSIM); with --ideal also STC-PA at 2 m/s without blur per field. Results: OUT/results.csv, OUT/results.json, OUT/figures/ and OUT/report.md.
 
 Resumable: a flight whose OUT/flights/FIELD/METHOD-SPEED/score/score.json exists is not flown again, so
 rerunning the same command after an interruption or a failed flight does only what is missing.
@@ -105,6 +106,30 @@ def register(subparsers) -> None:
         help="flights in parallel (default 2; 1 on a machine with 2 cores or fewer, where two "
         "companions' inference would overrun the 0.9 s frame budget)",
     )
+    p.add_argument(
+        "--autopilot",
+        choices=AUTOPILOTS,
+        default="builtin",
+        help="the vehicle every flight flies: 'builtin' (the bridge's, in lockstep; the default) or "
+        "'px4-sih' (real PX4 SITL with SIH, `overfomo sitl --autopilot px4-sih`: PX4's own flight control, "
+        "in its own time; flights side by side on PX4 instances 0, 1, ...)",
+    )
+    p.add_argument(
+        "--px4-sitl",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="with --autopilot px4-sih: the PX4 SITL folder (bin/px4 and etc/; default $OVERFOMO_PX4_SITL)",
+    )
+    p.add_argument(
+        "--speedup",
+        type=float,
+        default=1.0,
+        metavar="X",
+        help="with --autopilot px4-sih: PX4_SIM_SPEED_FACTOR (default 1, real time). PX4 does not wait for "
+        "the companion: at X its frame budget is 1/X s of wall time, so keep X x the inference time "
+        "well under a second",
+    )
     p.add_argument("--model", type=Path, default=None, help="segmentation model (default: the shipped one)")
     p.add_argument(
         "--law-calibrated",
@@ -192,6 +217,10 @@ def run(args: argparse.Namespace) -> int:
         flight_timeout_s=args.flight_timeout,
         flight_figures=args.flight_figures,
         ray=ray_settings(args),
+        autopilot=args.autopilot,
+        title="OverFOMO evaluation" + (" on PX4 SITL (SIH)" if args.autopilot == "px4-sih" else ""),
+        px4_sitl=args.px4_sitl,
+        speedup=args.speedup,
     )
     if args.model is not None and not args.model.is_file():
         raise UserError(f"model {args.model} does not exist")

@@ -9,11 +9,11 @@ import sys
 
 from mission.errors import UserError
 from overfomo.commands._args import EXAMPLE_LAT_LON, positive_number, split_numbers
+from sitl_bridge.autopilots import AUTOPILOTS
 from sitl_bridge.autopilots.px4 import DEFAULT_BATTERY_MINUTES, DEFAULT_READY_TIMEOUT_S
 
 DEFAULT_MAVLINK = "udpout://127.0.0.1:14540"
 DEFAULT_CAMERA = "tcp://127.0.0.1:5600"
-AUTOPILOTS = ("builtin", "px4-sih")
 
 
 def parse_home(text: str) -> tuple[float, float, float | None]:

@@ -1,5 +1,6 @@
-"""The evaluation's child processes: `overfomo` commands run with this interpreter, one lockstep SITL flight
-as two processes (`overfomo sitl` + `overfomo fly`), free ports for parallel flights, and how they fail.
+"""The evaluation's child processes: `overfomo` commands run with this interpreter, one SITL flight as two
+processes (`overfomo sitl` + `overfomo fly`: the built-in vehicle in lockstep, or PX4 SITL), free ports and PX4
+instances for parallel flights, and how they fail.
 
 Failure kinds: `UserError` (mission.errors) is bad input, found before any work; `StageError` is a stage
 that ran and failed (a flight that crashed, a simulator that never became ready), with advice. The runner
@@ -17,7 +18,8 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -81,6 +83,34 @@ class PortAllocator:
         return self.take(socket.SOCK_STREAM)
 
 
+class InstancePool:
+    """PX4 SITL instance numbers (`-i N`, which moves PX4's ports) for flights side by side: each flight
+    takes the lowest one that no other flight holds and `usable` accepts (its ports free on this machine),
+    and gives it back when it ends."""
+
+    def __init__(self, size: int, usable: Callable[[int], bool] = lambda instance: True) -> None:
+        self._lock = threading.Lock()
+        self._free = list(range(size))
+        self._usable = usable
+
+    @contextmanager
+    def take(self) -> Iterator[int]:
+        with self._lock:
+            instance = next((i for i in self._free if self._usable(i)), None)
+            if instance is None:
+                raise StageError(
+                    "px4",
+                    "no PX4 instance free: each one's ports are taken",
+                    "stop the other PX4 SITL or ground station, or run fewer flights at once (--jobs)",
+                )
+            self._free.remove(instance)
+        try:
+            yield instance
+        finally:
+            with self._lock:
+                self._free = sorted([*self._free, instance])
+
+
 def overfomo_command(*args: str) -> list[str]:
     """The command line that runs `overfomo ARGS` with this interpreter (works without the entry point)."""
     return [sys.executable, "-m", "overfomo", *args]
@@ -138,9 +168,26 @@ def _stop_group(proc: subprocess.Popen, *, grace_s: float = 5.0) -> None:
             continue
 
 
+@dataclass(frozen=True, kw_only=True)
+class Px4Vehicle:
+    """A flight's vehicle when it is PX4 SITL (`overfomo sitl --autopilot px4-sih`) instead of the built-in
+    one: PX4 sends its MAVLink to 14540 + instance, where the companion listens."""
+
+    sitl_dir: Path  # bin/px4 and etc/
+    instance: int = 0
+    speed_factor: float = 1.0  # PX4_SIM_SPEED_FACTOR: PX4 does not wait for the companion
+
+    @property
+    def api_port(self) -> int:
+        from sitl_bridge.autopilots.px4 import Px4Ports
+
+        return Px4Ports(self.instance).api_remote
+
+
 @dataclass(kw_only=True)
 class SitlFlight:
-    """One lockstep simulated flight: the bridge and the companion over loopback, own ports."""
+    """One simulated flight and the companion over loopback, on its own ports: the built-in vehicle in
+    lockstep, or PX4 SITL (`px4`) in its own time."""
 
     field_dir: Path
     log_dir: Path  # written through LOG.partial, renamed when the flight ended well
@@ -156,17 +203,38 @@ class SitlFlight:
     oracle_field: Path | None = None  # law "oracle": the field whose labels it reads (evaluation only)
     gps_noise_m: float = 0.0  # the simulated GNSS error (`overfomo sitl --gps-noise`); 0: exact geotags
     seed: int = 0  # of the GNSS noise (and the gusts)
+    px4: Px4Vehicle | None = None  # None: the built-in vehicle
     ready_timeout_s: float = 90.0
     flight_timeout_s: float = 1800.0
 
+    @property
+    def px4_workdir(self) -> Path:
+        return self.work_dir / "px4"
+
+    def vehicle_args(self, mavlink_port: int) -> tuple[list[str], int]:
+        """`overfomo sitl`'s vehicle flags, and the UDP port the companion listens on."""
+        if self.px4 is None:
+            return ["--lockstep", "--mavlink", f"udpout://127.0.0.1:{mavlink_port}"], mavlink_port
+        return [
+            "--autopilot",
+            "px4-sih",
+            "--px4-sitl",
+            str(self.px4.sitl_dir),
+            "--instance",
+            str(self.px4.instance),
+            "--px4-workdir",
+            str(self.px4_workdir),
+            "--speedup",
+            f"{self.px4.speed_factor:g}",
+        ], self.px4.api_port
+
     def commands(self, mavlink_port: int, camera_port: int, partial: Path) -> tuple[list[str], list[str]]:
+        vehicle, listen_port = self.vehicle_args(mavlink_port)
         sitl = overfomo_command(
             "sitl",
             "--field",
             str(self.field_dir),
-            "--lockstep",
-            "--mavlink",
-            f"udpout://127.0.0.1:{mavlink_port}",
+            *vehicle,
             "--camera",
             f"tcp://127.0.0.1:{camera_port}",
             "--exit-on-landed",
@@ -181,7 +249,7 @@ class SitlFlight:
         fly = overfomo_command(
             "fly",
             "--connect",
-            f"udpin://0.0.0.0:{mavlink_port}",
+            f"udpin://0.0.0.0:{listen_port}",
             "--camera",
             f"tcp://127.0.0.1:{camera_port}",
             *(["--mission", str(self.mission)] if self.mission else ["--field", str(self.field_dir)]),
@@ -216,6 +284,8 @@ class SitlFlight:
         self.work_dir.mkdir(parents=True, exist_ok=True)
         partial = self.log_dir.with_name(self.log_dir.name + ".partial")
         shutil.rmtree(partial, ignore_errors=True)  # a previous, interrupted try of this flight
+        if self.px4 is not None:
+            shutil.rmtree(self.px4_workdir, ignore_errors=True)  # PX4 boots only in an empty folder
         sitl_cmd, fly_cmd = self.commands(ports.udp(), ports.tcp(), partial)
         env = dict(os.environ, PYTHONUNBUFFERED="1")
         sitl_log, fly_log = self.work_dir / "sitl.log", self.work_dir / "fly.log"

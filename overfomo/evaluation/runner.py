@@ -4,6 +4,7 @@ against itself while the others go on; then results.csv / results.json and the r
 from __future__ import annotations
 
 import csv
+import json
 import logging
 import time
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
@@ -80,6 +81,7 @@ def _run_evaluation(
     if len(set(names)) != len(names):
         raise UserError(f"fields named twice: {', '.join(sorted({n for n in names if names.count(n) > 1}))}")
     config.out.mkdir(parents=True, exist_ok=True)
+    check_vehicle(config, paths)
     fields = {spec.name: prepare_field(spec, paths, progress=progress) for spec in field_specs}
     specs = flight_specs(config, names)
     done = [s for s in specs if paths.result(s).is_file()]
@@ -134,6 +136,30 @@ def _run_evaluation(
     return EvalOutcome(
         results=ordered, ran=ran, skipped=[s.label for s in done], failed=failed, report=report
     )
+
+
+def check_vehicle(config: EvalConfig, paths: EvalPaths) -> None:
+    """Record the vehicle in OUT/vehicle.json, or refuse to resume OUT on another one: its flights would
+    be mixed in one table. A folder from before vehicle.json was flown on the built-in vehicle."""
+    vehicle = {"autopilot": config.autopilot, "speedup": config.speedup}
+    if paths.vehicle.is_file():
+        before = json.loads(paths.vehicle.read_text())
+    elif any(paths.out.glob("flights/*/*/log")):
+        before = {"autopilot": "builtin", "speedup": 1.0}
+    else:
+        before = vehicle
+    if before != vehicle:
+        raise UserError(
+            f"--out {paths.out} holds flights on {describe_vehicle(before)}; this run would fly "
+            f"{describe_vehicle(vehicle)}: give another --out"
+        )
+    write_json_atomic(paths.vehicle, vehicle)
+
+
+def describe_vehicle(vehicle: dict) -> str:
+    if vehicle["autopilot"] == "builtin":
+        return "the built-in vehicle"
+    return f"{vehicle['autopilot']} at speed factor {vehicle['speedup']:g}"
 
 
 class ThreadFlights:

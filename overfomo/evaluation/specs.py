@@ -11,6 +11,7 @@ from pathlib import Path
 from companion.law.file import LAW_PRESETS
 from mission.errors import UserError
 from mission.fields import WEEDMAP_FIELDS
+from sitl_bridge.autopilots import AUTOPILOTS
 
 log = logging.getLogger(__name__)
 
@@ -166,6 +167,11 @@ class EvalConfig:
     gcp_markers: int = 0
     title: str = "OverFOMO evaluation"
     ray: RaySettings | None = None  # None: flights in threads here (`jobs` at a time)
+    # The vehicle every flight flies: the built-in one in lockstep, or "px4-sih", PX4 SITL from `px4_sitl`
+    # (default $OVERFOMO_PX4_SITL) at PX4_SIM_SPEED_FACTOR `speedup`, flights side by side on PX4 instances.
+    autopilot: str = "builtin"
+    px4_sitl: Path | None = None
+    speedup: float = 1.0
 
     def check(self) -> None:
         if not self.fields:
@@ -208,6 +214,29 @@ class EvalConfig:
             raise UserError(f"--gcps must be 0 to 9 markers, got {self.gcp_markers!r}")
         if self.out.exists() and not self.out.is_dir():
             raise UserError(f"--out {self.out} exists and is not a folder")
+        self.check_autopilot()
+
+    def check_autopilot(self) -> None:
+        if self.autopilot not in AUTOPILOTS:
+            raise UserError(f"--autopilot {self.autopilot!r}: choose from {', '.join(AUTOPILOTS)}")
+        if self.autopilot == "builtin":
+            if self.px4_sitl is not None or self.speedup != 1.0:
+                raise UserError(
+                    "--px4-sitl and --speedup are for --autopilot px4-sih (the built-in vehicle "
+                    "flies in lockstep, as fast as the companion)"
+                )
+            return
+        from sitl_bridge.autopilots.px4 import MAX_INSTANCE, check_sitl_dir
+
+        self.px4_sitl = check_sitl_dir(self.px4_sitl or os.environ.get("OVERFOMO_PX4_SITL"))
+        if not (math.isfinite(self.speedup) and 0 < self.speedup <= 10):
+            raise UserError(f"--speedup must be in (0, 10], got {self.speedup:g}")
+        if self.gps_noise_m > 0:
+            raise UserError("--gps-noise is for the built-in vehicle: PX4 SIH simulates its own GNSS")
+        if self.ray is not None:
+            raise UserError("--ray flies the built-in vehicle only: PX4 instances are numbered per machine")
+        if self.jobs > MAX_INSTANCE + 1:
+            raise UserError(f"--jobs {self.jobs}: at most {MAX_INSTANCE + 1} PX4 instances run side by side")
 
 
 def default_jobs() -> int:

@@ -17,7 +17,15 @@ from ground_tools.scoring.tiled_segmentation import SegmenterLike
 from mission.progress import ProgressCallback, no_progress
 from overfomo.evaluation.battery import field_battery_minutes, slowest_speed
 from overfomo.evaluation.paths import EvalPaths
-from overfomo.evaluation.processes import PortAllocator, SitlFlight, StageError, overfomo_command, run_child
+from overfomo.evaluation.processes import (
+    InstancePool,
+    PortAllocator,
+    Px4Vehicle,
+    SitlFlight,
+    StageError,
+    overfomo_command,
+    run_child,
+)
 from overfomo.evaluation.specs import (
     METHODS,
     PAPER_LAW,
@@ -27,6 +35,7 @@ from overfomo.evaluation.specs import (
     Method,
     parse_field_spec,
 )
+from sitl_bridge.autopilots.px4 import MAX_INSTANCE, instance_free
 
 log = logging.getLogger(__name__)
 
@@ -131,6 +140,7 @@ class EvalContext:
     fly: FlyStage
     segmenter: SegmenterLike | None = None
     ports: PortAllocator = field(default_factory=PortAllocator)
+    px4_instances: InstancePool = field(default_factory=lambda: InstancePool(MAX_INSTANCE + 1, instance_free))
     stop: threading.Event = field(default_factory=threading.Event)
     frames_seen: dict[str, int] = field(default_factory=dict)  # flight label -> frames logged so far
     _locks: dict[str, threading.Lock] = field(default_factory=dict)
@@ -215,7 +225,16 @@ def law_stage(ctx: EvalContext, method: Method, speed: float) -> Path | None:
 
 
 def fly_in_sitl(spec: FlightSpec, ctx: EvalContext) -> Path:
-    """Stage: fly one flight in the bridge, lockstep (the real thing)."""
+    """Stage: fly one flight in simulation (the real thing): in the bridge in lockstep, or on PX4 SITL on a
+    PX4 instance of its own."""
+    if ctx.config.autopilot == "builtin":
+        return _fly(spec, ctx, px4=None)
+    with ctx.px4_instances.take() as instance:
+        px4 = Px4Vehicle(sitl_dir=ctx.config.px4_sitl, instance=instance, speed_factor=ctx.config.speedup)
+        return _fly(spec, ctx, px4=px4)
+
+
+def _fly(spec: FlightSpec, ctx: EvalContext, *, px4: Px4Vehicle | None) -> Path:
     method = METHODS[spec.method]
     flight = SitlFlight(
         field_dir=ctx.fields[spec.field],
@@ -237,6 +256,7 @@ def fly_in_sitl(spec: FlightSpec, ctx: EvalContext) -> Path:
         oracle_field=ctx.fields[spec.field] if method.law == "oracle" else None,
         gps_noise_m=ctx.config.gps_noise_m,
         seed=gnss_seed(spec.field),
+        px4=px4,
     )
 
     def seen(frames: int) -> None:

@@ -68,6 +68,17 @@ class Px4SihConfig:
         return Path(self.sitl_dir) / "bin" / "px4"
 
 
+def instance_free(instance: int) -> bool:
+    """Whether every local port of PX4 instance `instance` is free, the companion's end of its API link
+    included: an evaluation flies its flights side by side on instances nothing else on the machine uses."""
+    ports = Px4Ports(instance)
+    try:
+        check_ports_free(udp=(*ports.bound_by_px4, ports.truth_remote, ports.api_remote))
+    except UserError:
+        return False
+    return True
+
+
 def check_sitl_dir(path: str | Path | None) -> Path:
     """The PX4 SITL folder, or a UserError saying what is missing and how to get PX4."""
     if path is None or str(path) == "":
