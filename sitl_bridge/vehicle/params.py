@@ -155,7 +155,9 @@ PX4_PARAMS: tuple[ParamSpec, ...] = (
     ),
     ParamSpec(
         name="SIH_KDV",
-        default=0.0,
+        # 0.95 flies within 5 % of PX4 SITL's survey time and 0.1 m/s of its mean speed at 3 and 6 m/s
+        # (benchmarks/bench_px4_vs_bridge.py, docs/sitl_bridge.md); 0 was 16-17 % faster than PX4
+        default=0.95,
         minimum=0.0,
         maximum=10.0,
         doc="linear drag per unit mass, 1/s, against which PX4's velocity loop (MPC_XY_VEL_P_ACC, "
