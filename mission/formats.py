@@ -3,7 +3,9 @@ so that a round trip gives the same mission.
 
 `.plan`: mission items as SimpleItems (MAVLink command, frame, the seven params with NaN written as null),
 plannedHomePosition, and the field as the geoFence inclusion polygon (its holes as exclusion polygons).
-`.waypoints`: one tab-separated line per item; line 0 is home, as QGC writes it.
+`.waypoints`: one tab-separated line per item; line 0 is home, as QGC writes it, or, written `home_row=False`
+for PX4 through MAVProxy (whose `wp load` uploads line 0 as item 0, and PX4 rejects a mission whose take-off
+is not its first item), the take-off itself; a file whose line 0 is a NAV_TAKEOFF is read as one without.
 Files are written to a temporary name beside the target and renamed, so a failure leaves no partial file.
 """
 
@@ -17,7 +19,13 @@ from shapely.geometry import Polygon
 
 from mission.errors import MissionError
 from mission.files import write_text_atomic
-from mission.items import MAV_CMD_NAV_WAYPOINT, MAV_FRAME_GLOBAL, Mission, MissionItem
+from mission.items import (
+    MAV_CMD_NAV_TAKEOFF,
+    MAV_CMD_NAV_WAYPOINT,
+    MAV_FRAME_GLOBAL,
+    Mission,
+    MissionItem,
+)
 
 SUFFIXES = (".plan", ".waypoints")
 WPL_HEADER = "QGC WPL 110"
@@ -25,8 +33,9 @@ QGC_FIRMWARE_PX4 = 12
 QGC_VEHICLE_MULTIROTOR = 2
 
 
-def write_mission(mission: Mission, path: str | Path) -> Path:
-    """Write a .plan or .waypoints file (by suffix), atomically."""
+def write_mission(mission: Mission, path: str | Path, *, home_row: bool = True) -> Path:
+    """Write a .plan or .waypoints file (by suffix), atomically; `home_row=False`: a .waypoints without
+    QGC's home line (for PX4 through MAVProxy)."""
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix == ".plan":
@@ -37,7 +46,7 @@ def write_mission(mission: Mission, path: str | Path) -> Path:
                 f"{path}: the mission holds a NaN outside the params (home or speed)"
             ) from None
     elif suffix == ".waypoints":
-        text = waypoints_text(mission)
+        text = waypoints_text(mission, home_row=home_row)
     else:
         raise MissionError(
             f"{path}: unknown mission file type {suffix or '(none)'!r}; use .plan or .waypoints"
@@ -212,8 +221,11 @@ def mission_from_plan_json(data, *, source: str = "plan") -> Mission:
 # ---------------------------------------------------------------- QGC WPL 110 .waypoints
 
 
-def waypoints_text(mission: Mission) -> str:
+def waypoints_text(mission: Mission, *, home_row: bool = True) -> str:
     lat, lon, alt = mission.home
+    if not home_row and (not mission.items or mission.items[0].command != MAV_CMD_NAV_TAKEOFF):
+        raise MissionError("a .waypoints file without a home row must start with the take-off")
+    offset = 1 if home_row else 0
     lines = [
         WPL_HEADER,
         "\t".join(
@@ -232,10 +244,10 @@ def waypoints_text(mission: Mission) -> str:
                 "1",
             ]
         ),
-    ]
+    ][: 2 if home_row else 1]
     for it in mission.items:
         fields = [
-            str(it.seq + 1),
+            str(it.seq + offset),
             str(it.current),
             str(it.frame),
             str(it.command),
@@ -261,13 +273,17 @@ def mission_from_waypoints_text(text: str, *, source: str = "waypoints") -> Miss
             raise MissionError(f"{source}: line {n}: a field is not a number") from None
     if not rows:
         raise MissionError(f"{source}: no home line")
-    (_, _, _, _), home_f, _ = rows[0]
-    home = (home_f[4], home_f[5], home_f[6])
+    (_, _, _, first_command), home_f, _ = rows[0]
+    home_row = first_command != MAV_CMD_NAV_TAKEOFF  # else written without one: the take-off is home
+    home = (home_f[4], home_f[5], home_f[6] if home_row else 0.0)
+    offset = 1 if home_row else 0
     items = []
-    for k, (ints, fl, autocontinue) in enumerate(rows[1:]):
+    for k, (ints, fl, autocontinue) in enumerate(rows[offset:]):
         seq, current, frame, command = ints
-        if seq != k + 1:
-            raise MissionError(f"{source}: item {k + 1} has sequence number {seq}; the file is out of order")
+        if seq != k + offset:
+            raise MissionError(
+                f"{source}: item {k + offset} has sequence number {seq}; the file is out of order"
+            )
         items.append(
             MissionItem(
                 seq=k,

@@ -15,8 +15,11 @@ from dataclasses import dataclass, field
 # The MAVLink enums a survey mission is made of (MAV_FRAME_GLOBAL: re-exported for mission.formats).
 from pymavlink.dialects.v20.common import (
     MAV_CMD_DO_CHANGE_SPEED,
+    MAV_CMD_NAV_DELAY,
+    MAV_CMD_NAV_LAST,
     MAV_CMD_NAV_RETURN_TO_LAUNCH,
     MAV_CMD_NAV_TAKEOFF,
+    MAV_CMD_NAV_VTOL_TAKEOFF,
     MAV_CMD_NAV_WAYPOINT,
     MAV_FRAME_GLOBAL_INT,
     MAV_FRAME_GLOBAL_RELATIVE_ALT,
@@ -48,6 +51,24 @@ GLOBAL_FRAMES = frozenset(
 )
 # Of those, the frames whose altitude is above mean sea level (the float and the _INT spelling).
 ABSOLUTE_ALT_FRAMES = frozenset({MAV_FRAME_GLOBAL, MAV_FRAME_GLOBAL_INT})
+TAKEOFF_COMMANDS = frozenset({MAV_CMD_NAV_TAKEOFF, MAV_CMD_NAV_VTOL_TAKEOFF})
+
+
+def takeoff_after_a_position(commands) -> int | None:
+    """The index of a take-off that follows an item with a position, or None. PX4 rejects such a mission
+    ("Mission rejected: takeoff not first waypoint item", navigator's FeasibilityChecker::checkTakeoff): PX4
+    SITL did, for a QGC WPL file whose home row MAVProxy's `wp load` uploaded as item 0. Of the commands,
+    the NAV ones move the vehicle (a NAV_DELAY does not); the DO ones, the camera's and the speed's do not."""
+    found_position = False
+    for index, command in enumerate(commands):
+        if int(command) in TAKEOFF_COMMANDS and found_position:
+            return index
+        found_position = found_position or (
+            int(command) < MAV_CMD_NAV_LAST and int(command) != MAV_CMD_NAV_DELAY
+        )
+    return None
+
+
 _INT_FIELDS = ("seq", "frame", "command", "current", "autocontinue", "x", "y")
 _FLOAT_FIELDS = ("param1", "param2", "param3", "param4", "z")
 

@@ -1,8 +1,10 @@
 """The ground station owns the mission: a real MAVProxy process uploads our `.waypoints` (from `overfomo
 plan`) to the SITL bridge through its --gcs link (`wp load`), then the companion flies it with
 --mission-from-vehicle in lockstep, planning and uploading nothing, while MAVProxy watches the flight (mode,
-mission progress, speed). MAVProxy's `wp load` sends the file's home row as item 0: the companion must
-recognise it and start at item 1. A vehicle that holds no mission: a one-line error, exit 2, no log.
+mission progress, speed). MAVProxy's `wp load` sends a file's first row as item 0: a QGC WPL home row there
+makes PX4 reject the mission (its take-off is no longer first), so for PX4 the file is written without it
+(`overfomo plan --no-home-row`); with it, the bridge rejects the mission as PX4 does and the companion
+refuses before arming, saying why. A vehicle that holds no mission: a one-line error, exit 2, no log.
 """
 
 from __future__ import annotations
@@ -33,6 +35,17 @@ NOMINAL = 3.0
 def waypoints(workdir, field_dir) -> Path:
     out = workdir / "survey.waypoints"
     done = run_cli("plan", str(field_dir), "--out", str(out), "--nominal-speed", str(NOMINAL))
+    assert done.returncode == 0, done.stderr
+    return out
+
+
+@pytest.fixture(scope="module")
+def px4_waypoints(workdir, field_dir) -> Path:
+    """The survey as MAVProxy must upload it to PX4: without the home row, the take-off as item 0."""
+    out = workdir / "survey-px4.waypoints"
+    done = run_cli(
+        "plan", str(field_dir), "--out", str(out), "--nominal-speed", str(NOMINAL), "--no-home-row"
+    )
     assert done.returncode == 0, done.stderr
     return out
 
@@ -117,8 +130,9 @@ ASK_EVERY_SIM_S = 10  # a crew's `status VFR_HUD`, once every this many simulate
 
 
 @pytest.fixture(scope="module")
-def gcs_flight(workdir, field_dir, model, waypoints):
-    """MAVProxy uploads the survey, the companion flies it with --mission-from-vehicle, MAVProxy watches."""
+def gcs_flight(workdir, field_dir, model, px4_waypoints):
+    """MAVProxy uploads the survey (without the home row, as PX4 needs it), the companion flies it with
+    --mission-from-vehicle, MAVProxy watches."""
     if MAVPROXY is None:
         pytest.fail("mavproxy.py is not installed: `pip install -e .[dev]` installs MAVProxy")
     with lockstep_sitl(field_dir, gcs=True) as sitl:
@@ -130,7 +144,7 @@ def gcs_flight(workdir, field_dir, model, waypoints):
         missions = sitl.bridge.protocol.missions
         try:
             mavproxy.wait_for(r"Detected vehicle 1:1", 60)
-            mavproxy.send(f"wp load {waypoints}")
+            mavproxy.send(f"wp load {px4_waypoints}")
             sent = int(mavproxy.wait_for(r"Sent all (\d+) waypoints", 30).group(1))
             mavproxy.wait_for(r"MISSION_ACK: TYPE_MISSION: ACCEPTED", 10)
             commits_before = len(missions.events)
@@ -234,9 +248,14 @@ def test_the_home_row_never_makes_a_far_mission_look_local(waypoints):
 
     uploaded = wpl_rows_as_uploaded(waypoints)
     home = (uploaded[0].x, uploaded[0].y, 0.0)
-    plan = mission_from_vehicle([to_mavsdk_item(i) for i in uploaded], home, max_home_distance_m=1000.0)
-    assert plan.first_item == 1 and len(plan.items) == len(uploaded)
-    assert plan.items[3].x == pytest.approx(uploaded[3].x, abs=1e-7)
+    # here, but PX4 will not fly a take-off after the home row: refused before arming, saying what to do
+    with pytest.raises(UserError, match="take-off at item 1, after a QGC WPL home row") as refused:
+        mission_from_vehicle([to_mavsdk_item(i) for i in uploaded], home, max_home_distance_m=1000.0)
+    assert "takeoff not first waypoint item" in str(refused.value) and "--no-home-row" in str(refused.value)
+    without = [replace(item, seq=item.seq - 1) for item in uploaded[1:]]  # `overfomo plan --no-home-row`
+    plan = mission_from_vehicle([to_mavsdk_item(i) for i in without], home, max_home_distance_m=1000.0)
+    assert plan.first_item == 0 and len(plan.items) == len(without)
+    assert plan.items[3].x == pytest.approx(without[3].x, abs=1e-7)
     # the survey 5 km north, its home row at the vehicle's home: still a mission for another place
     far = [uploaded[0]] + [replace(i, x=i.x + 0.045) if i.x else i for i in uploaded[1:]]
     with pytest.raises(UserError, match="another place"):
@@ -247,13 +266,55 @@ def test_the_home_row_never_makes_a_far_mission_look_local(waypoints):
 
 
 @pytest.mark.slow
-def test_mavproxy_uploads_the_waypoints_file_home_row_included(gcs_flight, waypoints):
-    rows = [ln for ln in waypoints.read_text().splitlines()[1:] if ln.strip()]
-    assert gcs_flight["sent"] == len(rows)  # the home row went up as item 0
+def test_mavproxy_uploads_the_px4_waypoints_file_take_off_first(gcs_flight, px4_waypoints):
+    rows = [ln for ln in px4_waypoints.read_text().splitlines()[1:] if ln.strip()]
+    assert gcs_flight["sent"] == len(rows)  # every row, the first as item 0
     first = gcs_flight["mission_before"][0]
     from pymavlink.dialects.v20 import common as mavlink
 
-    assert (first.command, first.frame) == (mavlink.MAV_CMD_NAV_WAYPOINT, mavlink.MAV_FRAME_GLOBAL)
+    assert first.command == mavlink.MAV_CMD_NAV_TAKEOFF
+
+
+@pytest.mark.slow
+def test_a_home_row_uploaded_by_mavproxy_is_rejected_as_px4_does_and_the_companion_says_why(
+    workdir, field_dir, model, waypoints, tmp_path
+):
+    """MAVProxy's `wp load` of a QGC WPL file sends its home row as item 0; PX4 SITL then rejected the
+    mission ('takeoff not first waypoint item') and would not enter AUTO.MISSION. The bridge does as PX4
+    does, and the companion refuses before arming, saying what to upload instead."""
+    log_dir = tmp_path / "log"
+    with lockstep_sitl(field_dir, gcs=True) as sitl:
+        proxy_dir = tmp_path / "mavproxy"
+        proxy_dir.mkdir()
+        mavproxy = MavProxy(sitl.gcs_port, proxy_dir)
+        try:
+            mavproxy.wait_for(r"Detected vehicle 1:1", 60)
+            mavproxy.send(f"wp load {waypoints}")
+            mavproxy.wait_for(r"MISSION_ACK: TYPE_MISSION: ACCEPTED", 30)  # PX4 ACKs, then checks
+            mavproxy.wait_for(r"Mission rejected: takeoff not first waypoint item", 10)
+            done = run_cli(
+                "fly",
+                "--mission-from-vehicle",
+                "--auto-start",
+                "--connect",
+                sitl.connect_url,
+                "--camera",
+                sitl.camera_url,
+                "--model",
+                str(model),
+                "--log",
+                str(log_dir),
+                "--no-progress",
+                timeout=120,
+            )
+        finally:
+            mavproxy.close()
+        assert not sitl.bridge.vehicle.commander.armed
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert "take-off at item 1, after a QGC WPL home row" in lines[-1], done.stderr
+    assert "--no-home-row" in lines[-1] and "Traceback" not in done.stderr
+    assert not log_dir.exists()
 
 
 @pytest.mark.slow
@@ -266,8 +327,8 @@ def test_the_companion_flies_the_vehicles_mission_and_uploads_nothing(gcs_flight
     assert gcs_flight["commits"] == 0  # no mission reached the vehicle during the flight
     assert gcs_flight["mission_after"] == gcs_flight["mission_before"]
     start = next(e for e in log.events if e["kind"] == "mission_from_vehicle")
-    assert start["first_item"] == 1 and "home row" in start["message"]
-    assert log.metadata["mission"]["wpl_home_row"] is True
+    assert start["first_item"] == 0 and "home row" not in start["message"]
+    assert log.metadata["mission"]["wpl_home_row"] is False
     assert len(log.metadata["mission"]["items"]) == gcs_flight["sent"]
     assert "mission_finished" in kinds
     # adapting the speed is all it did: commands sent, and the survey began after the take-off, not at item 0
@@ -286,8 +347,9 @@ def test_mavproxy_watches_mode_mission_progress_and_speed(gcs_flight):
     assert "TAKEOFF" in modes and "MISSION" in modes and "RTL" in modes, modes
     assert modes.index("TAKEOFF") < modes.index("MISSION") < modes.index("RTL"), modes
     reached = [int(n) for n in re.findall(r"^(?:\S+> )*waypoint (\d+)", text, flags=re.M)]
-    assert reached and reached[0] == 1, reached  # the companion moved the mission past the home row at once
-    assert reached == sorted(reached) and max(reached) >= gcs_flight["sent"] - 2, reached  # on to the end
+    assert reached and reached == sorted(reached) and max(reached) >= gcs_flight["sent"] - 2, (
+        reached
+    )  # on to the end
     answers = ground_speeds(lines)  # a crew's questions, each answered
     assert gcs_flight["asked"] >= 3 and len(answers) == gcs_flight["asked"], (gcs_flight["asked"], answers)
     surveying = [speed for mode, speed in tlog_speeds if mode == "MISSION"]

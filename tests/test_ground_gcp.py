@@ -228,3 +228,22 @@ def test_bad_gcp_input_is_one_line_and_overwrites_nothing(noisy_log, field, tmp_
         "--click-noise",
     )
     assert not (tmp_path / "g.txt").exists()
+
+
+def test_a_simulated_flight_stitched_at_its_true_poses_lands_exactly_and_a_real_one_is_refused(
+    noisy_log, field, tmp_path
+):
+    at_truth = stitch_log(noisy_log, true_poses=True)
+    assert at_truth.registration is None  # the truth needs no correction
+    assert np.max(placement_errors_px(at_truth.placements, CAMERA, at_truth.grid.crs)) < 1e-6
+    assert (
+        np.median(
+            placement_errors_px(stitch_log(noisy_log, register=False).placements, CAMERA, at_truth.grid.crs)
+        )
+        > 20
+    )
+    with pytest.raises(UserError, match="the true poses need no correction"):
+        stitch_log(noisy_log, true_poses=True, gcps=gcps_from_truth(noisy_log, markers=3, seed=1))
+    real = write_flight(tmp_path / "log", field, speed=2.0, blur=False)  # no true_lat: as a real flight's
+    with pytest.raises(UserError, match="only a simulated flight's log has them"):
+        stitch_log(real, true_poses=True)

@@ -19,6 +19,7 @@ from mission.items import (
     MAV_CMD_NAV_TAKEOFF,
     MAV_CMD_NAV_WAYPOINT,
     MAV_FRAME_GLOBAL_RELATIVE_ALT_INT,
+    Mission,
     build_mission,
 )
 from mission.planning import plan_coverage
@@ -84,6 +85,21 @@ def test_waypoints_round_trip_is_exact(mission, tmp_path):
     assert back.items == mission.items
     assert back.home == mission.home
     assert back.waypoints() == mission.waypoints()
+
+
+def test_waypoints_without_the_home_row_start_with_the_take_off_and_read_back(mission, tmp_path):
+    # for PX4 through MAVProxy: `wp load` uploads row 0 as item 0, and PX4 wants its take-off first
+    path = write_mission(mission, tmp_path / "m.waypoints", home_row=False)
+    lines = path.read_text().splitlines()
+    assert lines[1].split("\t")[:4] == ["0", "1", "6", "22"]  # the take-off, current, relative altitude
+    assert len(lines) == len(mission.items) + 1
+    back = read_mission(path)
+    assert back.items == mission.items
+    assert back.home[:2] == mission.home[:2]  # the take-off's position; its altitude is relative
+    with pytest.raises(MissionError, match="must start with the take-off"):
+        write_mission(
+            Mission(items=mission.items[1:], home=mission.home), tmp_path / "n.waypoints", home_row=False
+        )
 
 
 def test_a_changed_item_is_not_the_same(mission, tmp_path):

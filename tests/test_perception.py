@@ -11,6 +11,7 @@ import sys
 
 import numpy as np
 import pytest
+from inference_tolerance import metrics_tolerance
 
 from companion.perception.segmenter import (
     Segmenter,
@@ -128,7 +129,8 @@ def test_sizes_off_the_stride_are_padded_and_cropped_back(tiny_model, backend):
     probs = segmenter.probabilities(odd)
     assert probs.shape == (45, 61, 3)
     cr, cl = segmenter.metrics(odd)
-    assert (cr, cl) == pytest.approx(frame_metrics(probs), abs=1e-4)  # the fused metrics crop the padding too
+    # the fused metrics crop the padding too
+    assert (cr, cl) == pytest.approx(frame_metrics(probs), abs=metrics_tolerance(segmenter))
     assert 0.0 <= cr <= 1.0 and 1 / 3 <= cl <= 1.0
     # The class map the companion logs: the argmax, cropped as cr was, and cr is its share of plants exactly.
     analysis = segmenter.analyse(odd)
@@ -259,7 +261,9 @@ def test_without_int8_files_the_default_is_openvino_with_a_warning(tiny_model, t
         if r.levelname == "WARNING"
     )
     reference = Segmenter.load(files_gone, backend="onnxruntime")
-    assert segmenter.metrics(frame) == pytest.approx(reference.metrics(frame), abs=1e-4)
+    assert segmenter.metrics(frame) == pytest.approx(
+        reference.metrics(frame), abs=metrics_tolerance(segmenter, reference)
+    )
 
 
 def test_without_openvino_the_default_is_onnxruntime_with_warnings(tiny_model, monkeypatch, caplog):

@@ -30,6 +30,9 @@ NEEDS_PX4 = pytest.mark.skipif(
 )
 SPEED_FACTOR = 4  # PX4_SIM_SPEED_FACTOR: 3.7 x faster, the same speeds (the PX4 build's README)
 NOMINAL = 3.0
+# The flights' PX4 instance: off PX4's default 0, so a PX4 SITL or evaluation already on the machine keeps its
+# ports (an evaluation takes the lowest free instances)
+INSTANCE = 6
 
 
 def px4_processes(workdir: Path) -> list[int]:
@@ -156,13 +159,17 @@ def start_sitl(field: Path, workdir: Path, *extra: str) -> tuple[subprocess.Pope
             PX4_SITL,
             "--px4-workdir",
             str(workdir),
+            "--instance",
+            str(INSTANCE),
             *extra,
         ],
         stderr=subprocess.PIPE,
         text=True,
     )
     line = proc.stderr.readline()
-    assert line.startswith("sitl ready: mavlink -> udpout://127.0.0.1:14540"), line + proc.stderr.read()
+    assert line.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + INSTANCE}"), (
+        line + proc.stderr.read()
+    )
     return proc, line
 
 
@@ -197,6 +204,8 @@ def px4_flight(px4_field, tmp_path_factory, model):
             "fly",
             "--field",
             str(px4_field),
+            "--connect",
+            f"udpin://0.0.0.0:{14540 + INSTANCE}",
             "--auto-start",
             "--model",
             str(model),
@@ -302,6 +311,7 @@ def test_evaluate_on_px4_refuses_what_cannot_apply_before_any_flight(tmp_path):
         ({"autopilot": "px4-sih", "px4_sitl": folder, "gps_noise_m": 1.0}, "PX4 SIH simulates its own GNSS"),
         ({"autopilot": "px4-sih", "px4_sitl": folder, "ray": RaySettings()}, "--ray flies the built-in"),
         ({"autopilot": "px4-sih", "px4_sitl": folder, "jobs": 11}, "at most 10 PX4 instances"),
+        ({"autopilot": "px4-sih", "px4_sitl": folder, "true_poses": True, "gcp_markers": 5}, "--gcps and"),
     ):
         with pytest.raises(UserError) as refused:
             EvalConfig(out=tmp_path / "eval", **settings).check()
@@ -313,29 +323,35 @@ def test_evaluate_on_px4_refuses_what_cannot_apply_before_any_flight(tmp_path):
     assert not (tmp_path / "e").exists()
 
 
-def test_an_evaluation_folder_is_resumed_only_on_the_vehicle_it_was_flown_on(tmp_path):
+def test_an_evaluation_folder_is_resumed_only_with_the_setup_it_was_flown_with(tmp_path):
     import json
 
     from mission.errors import UserError
     from overfomo.evaluation.paths import EvalPaths
-    from overfomo.evaluation.runner import check_vehicle
+    from overfomo.evaluation.runner import check_setup
     from overfomo.evaluation.specs import EvalConfig
 
     paths = EvalPaths(tmp_path / "eval")
-    (paths.out / "flights" / "field" / "stc-pa-3" / "log").mkdir(parents=True)  # flown before vehicle.json
+    (paths.out / "flights" / "field" / "stc-pa-3" / "log").mkdir(parents=True)  # flown before setup.json
     px4 = EvalConfig(out=paths.out, autopilot="px4-sih", px4_sitl=fake_px4(tmp_path / "px4", "exit 0"))
-    px4.speedup = 4.0
+    px4.speedup, px4.true_poses = 4.0, True
     with pytest.raises(
-        UserError, match="holds flights on the built-in vehicle; this run would fly px4-sih at"
+        UserError, match="holds flights on the built-in vehicle; this run would have them on px4"
     ):
-        check_vehicle(px4, paths)
-    check_vehicle(EvalConfig(out=paths.out), paths)
-    assert json.loads(paths.vehicle.read_text()) == {"autopilot": "builtin", "speedup": 1.0}
+        check_setup(px4, paths)
+    check_setup(EvalConfig(out=paths.out), paths)
+    assert json.loads(paths.setup.read_text()) == {
+        "autopilot": "builtin",
+        "speedup": 1.0,
+        "true_poses": False,
+    }
     other = EvalPaths(tmp_path / "other")
     other.out.mkdir()
-    check_vehicle(px4, other)
-    with pytest.raises(UserError, match="holds flights on px4-sih at speed factor 4; this run would fly the"):
-        check_vehicle(EvalConfig(out=other.out), other)
+    check_setup(px4, other)
+    with pytest.raises(
+        UserError, match="speed factor 4, scored at their true poses; this run would have them on the"
+    ):
+        check_setup(EvalConfig(out=other.out), other)
 
 
 def test_flights_side_by_side_take_px4_instances_nothing_else_holds():
@@ -353,9 +369,10 @@ def test_flights_side_by_side_take_px4_instances_nothing_else_holds():
 @NEEDS_PX4
 @pytest.mark.slow
 def test_evaluate_flies_px4_side_by_side_and_scores_it_like_the_builtin_vehicle(px4_field, tmp_path, model):
-    """`overfomo evaluate --autopilot px4-sih`: two flights at once on two PX4 instances, stitched with
-    ground control points (PX4's EKF geotags are decimetres and degrees off: the mosaic needs them, as a
-    real flight's does), and IoU near the built-in vehicle's over the same field."""
+    """`overfomo evaluate --autopilot px4-sih`: two flights at once on two PX4 instances, scored at the
+    true poses SIH rendered the frames at (PX4's EKF geotags are decimetres and degrees off, which costs
+    the mosaic more than the flight does; docs/ground_tools.md), with IoU near the built-in vehicle's over
+    the same field."""
     import json
 
     common = [
@@ -369,8 +386,6 @@ def test_evaluate_flies_px4_side_by_side_and_scores_it_like_the_builtin_vehicle(
         "overfomo",
         "--model",
         str(model),
-        "--gcps",
-        "5",
     ]
     px4 = run_cli(
         *common,
@@ -382,6 +397,7 @@ def test_evaluate_flies_px4_side_by_side_and_scores_it_like_the_builtin_vehicle(
         str(SPEED_FACTOR),
         "--jobs",
         "2",
+        "--true-poses",
         "--out",
         str(tmp_path / "px4"),
         timeout=900,

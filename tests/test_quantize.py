@@ -10,6 +10,7 @@ import shutil
 
 import numpy as np
 import pytest
+from inference_tolerance import metrics_tolerance
 
 ov = pytest.importorskip("openvino")
 pytest.importorskip("nncf")
@@ -82,7 +83,7 @@ def test_quantized_model_runs_in_openvino_and_agrees_with_fp32(tiny_model, frame
         logits_fp32, logits_int8 = reference.logits(frame), int8.logits(frame)
         assert np.corrcoef(logits_fp32.ravel(), logits_int8.ravel())[0, 1] > 0.98
         # the metrics fused into the int8 graph are those of its own probability map
-        assert int8.metrics(frame) == pytest.approx(frame_metrics(got), abs=1e-4)
+        assert int8.metrics(frame) == pytest.approx(frame_metrics(got), abs=metrics_tolerance(int8))
     # a different frame size compiles its own static graph and still gives the right shape
     assert int8.probabilities(frames[0][:64, :96]).shape == (64, 96, 3)
 

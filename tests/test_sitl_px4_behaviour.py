@@ -4,6 +4,7 @@ sockets. Each test names the PX4 source (PX4/PX4-Autopilot, under src/) whose be
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import pytest
 
@@ -347,6 +348,21 @@ def test_mis_tko_land_req(requirement, land, rejected):
     assert vehicle.navigator.mode == FlightMode.MISSION  # the mission was stored and the mode accepted
 
 
+@pytest.mark.parametrize("first", [mavlink.MAV_CMD_NAV_WAYPOINT, mavlink.MAV_CMD_DO_CHANGE_SPEED])
+def test_a_take_off_after_a_waypoint_is_rejected(first):
+    # FeasibilityChecker::checkTakeoff. PX4 SITL (main, 2026-05-16) rejected MAVProxy's `wp load` of a QGC
+    # WPL file, whose home row went up as item 0 before the take-off, and would not fly it; a DO item
+    # before the take-off has no position and is no such waypoint.
+    vehicle = make_vehicle()
+    before = at(vehicle, 0, 0, 0, command=first) if first == mavlink.MAV_CMD_NAV_WAYPOINT else plain(0, first)
+    items = [before] + [replace(item, seq=item.seq + 1) for item in survey(vehicle, land=False)]
+    rejections = [t for t in texts(start(vehicle, items)) if t.startswith("Mission rejected")]
+    expected = (
+        ["Mission rejected: takeoff not first waypoint item"] if first == mavlink.MAV_CMD_NAV_WAYPOINT else []
+    )
+    assert rejections == expected
+
+
 def test_a_rejected_mission_is_accepted_then_not_flown():
     # The upload is ACKed ACCEPTED (mavlink_mission.cpp), the checker rejects it, and MissionBase::update_mission
     # says "No valid mission available, refusing takeoff" on the ground ("..., loitering" in the air).
@@ -449,8 +465,10 @@ def test_a_geofence_breach_holds():
     events = fly_until(vehicle, lambda v: v.commander.in_failsafe)
     assert "Geofence breached" in texts(events) and vehicle.commander.in_failsafe
     assert vehicle.state.north == pytest.approx(20.0, abs=0.5)
-    vehicle.run_until(vehicle.t + 10)
-    assert vehicle.state.north < 26.0 and vehicle.state.ground_speed < 0.05
+    # it brakes (overshooting to about 25 m at 5 m/s) and comes back to the breach point: 10 s without the
+    # airframe's drag, 15 s with SIH_KDV 0.95, the velocity loop's integral taking the drag compensation back
+    vehicle.run_until(vehicle.t + 20)
+    assert vehicle.state.north == pytest.approx(20.0, abs=0.5) and vehicle.state.ground_speed < 0.05
 
 
 @pytest.mark.parametrize("seconds, lands", [(3.0, False), (8.0, True)])

@@ -214,7 +214,8 @@ def test_train_resume_and_export_round_trip(toy_fields, tmp_path):
     padded, _ = pad_to_multiple(frame, 8)
     with torch.no_grad():
         logits = model.eval()(to_input_tensor(padded[None]).contiguous())[0, :, :40, :56].numpy()
-    assert np.abs(Segmenter.load(onnx_path).logits(frame) - logits).max() < 1e-4
+    # onnxruntime: the export itself, in fp32 (OpenVINO, the default, infers in bf16 on a CPU that has it)
+    assert np.abs(Segmenter.load(onnx_path, backend="onnxruntime").logits(frame) - logits).max() < 1e-4
     # NAME.pt holds fp16 weights: the torch backend matches the checkpoint's model rounded to fp16
     model.load_state_dict(
         {k: v.half() if v.is_floating_point() else v for k, v in checkpoint["model"].items()}

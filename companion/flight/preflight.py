@@ -20,7 +20,7 @@ from companion.law.control import SafetyLimits
 from companion.law.file import LoadedLaw, load_law
 from companion.link.mission_transfer import is_wpl_home_row
 from mission.errors import UserError
-from mission.items import GLOBAL_FRAMES, item_from_wire
+from mission.items import GLOBAL_FRAMES, item_from_wire, takeoff_after_a_position
 
 # Mission items that fly to a position (the rest are speeds, camera triggers, returns).
 POSITIONAL_COMMANDS = frozenset(
@@ -227,11 +227,22 @@ def mission_for_home(inputs: Inputs, home: Home, *, max_home_distance_m: float) 
 
 
 def mission_from_vehicle(raw_items: list, home: Home, *, max_home_distance_m: float) -> MissionPlan:
-    """The mission downloaded from the vehicle (the ground station owns it), checked to be for this place.
-    A QGC WPL home row uploaded as item 0 is recognised: the flight starts after it."""
+    """The mission downloaded from the vehicle (the ground station owns it), checked to be for this place
+    and to be one PX4 flies (its take-off first). A QGC WPL home row uploaded as item 0 is recognised: the
+    flight starts after it."""
     items = [item_from_wire(raw) for raw in raw_items]
     first_item = 1 if is_wpl_home_row(items) else 0
     check_mission_is_here(items[first_item:], home, max_home_distance_m)
+    takeoff = takeoff_after_a_position(item.command for item in items)
+    if takeoff is not None:  # PX4's rule (the companion flies PX4-like autopilots; ArduPilot: issue #25)
+        before = (
+            "a QGC WPL home row at item 0, as MAVProxy's `wp load` uploads it" if first_item else "a waypoint"
+        )
+        raise UserError(
+            f"the vehicle's mission has its take-off at item {takeoff}, after {before}: PX4 does not fly "
+            "it ('takeoff not first waypoint item'); upload it with QGroundControl, write it with `overfomo "
+            "plan --no-home-row` for MAVProxy, or let the companion upload it (--mission FILE)"
+        )
     return MissionPlan(
         items=items,
         source="vehicle",

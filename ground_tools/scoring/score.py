@@ -60,6 +60,7 @@ class ScoreRun:
     display_maps: bool = False  # also write DISPLAY_MAPS_FILE (the evaluation's report draws from it)
     title: str = ""
     gcps: GcpList | None = None  # ground control points for stitching a log (ground_tools/stitching/gcp.py)
+    true_poses: bool = False  # a simulated flight's frames at their true poses (stitch_log)
 
 
 def run_score(
@@ -84,7 +85,7 @@ def run_score(
         if not (source / FRAMES_FILE).exists():
             raise UserError(f"{source} is neither a flight log (no {FRAMES_FILE}) nor a mosaic GeoTIFF")
         flight = read_flight_log(source)
-        stitched = stitch_log(source, gcps=run.gcps, progress=progress)
+        stitched = stitch_log(source, gcps=run.gcps, true_poses=run.true_poses, progress=progress)
         problems += stitched.problems
         frames_used = stitched.frames_used
         mosaic = Mosaic(rgb=stitched.canvas.rgb, covered=stitched.canvas.covered, grid=stitched.grid, tags={})
@@ -104,6 +105,8 @@ def run_score(
     problems += result.problems
     summary = dict(result.summary)
     summary["source"] = str(source)
+    if flight is not None:  # where the frames were placed: the vehicle's geotags, or the simulator's truth
+        summary["frames_placed_at"] = "true poses" if run.true_poses else "geotags"
     if segmenter is not None:
         summary["segmentation_backend"] = getattr(segmenter, "backend", type(segmenter).__name__)
     summary["mosaic"] = str(mosaic_path)

@@ -59,6 +59,7 @@ def stitch_log(
     register: bool = True,
     gnss_sigma_m: float | None = None,
     gcps: GcpList | None = None,
+    true_poses: bool = False,
     progress: ProgressCallback = no_progress,
 ) -> StitchResult:
     """Stitch a flight log folder. Frames with a missing image or geotag, or taken more than
@@ -67,7 +68,11 @@ def stitch_log(
     mission_finished events are used (not the transit home at cruise speed). The grid is trimmed to the
     pixels the frames covered. With `register`, the geotags are corrected first (ground_tools.register), taking
     them as good to `gnss_sigma_m` (default: the log's metadata `gnss.sigma_m`, else 2 m), and tied to the
-    ground by the ground control points `gcps` where given (ground_tools/stitching/gcp.py)."""
+    ground by the ground control points `gcps` where given (ground_tools/stitching/gcp.py). With
+    `true_poses`, a simulated flight's frames are placed at the true poses the simulator's camera header
+    gave them (`true_lat`, ...; the exact geotags of the paper's AirSim), unregistered: what the flight
+    itself gave the map, without the vehicle's estimate between (PX4's EKF is decimetres and degrees off,
+    and a 2 px placement error alone costs a quarter of the IoU crop)."""
     from companion.log.flight_log import read_flight_log
 
     flight = read_flight_log(folder)
@@ -89,8 +94,9 @@ def stitch_log(
     to_crs = transformer(WGS84, crs)
     usable: list[tuple[dict, FramePose]] = []
     no_geotag = low = 0
+    place = _true_pose_of if true_poses else pose_of
     for record in records:
-        pose = pose_of(record, camera, to_crs)
+        pose = place(record, camera, to_crs)
         if pose is None:
             no_geotag += 1
         elif abs(pose.gsd_m / camera.gsd_m - 1.0) > altitude_tolerance:
@@ -113,7 +119,10 @@ def stitch_log(
         )
     if gcps is not None and not register:
         raise UserError("ground control points are used by registration: drop --no-register to use them")
+    if true_poses and gcps is not None:
+        raise UserError("ground control points correct the geotags; the true poses need no correction")
     registration = None
+    register = register and not true_poses
     anchors = _anchors(gcps, usable, crs, camera, problems) if gcps is not None else []
     if (
         register
@@ -173,6 +182,17 @@ def stitch_log(
         registration=registration,
         placements=usable,
     )
+
+
+def _true_pose_of(record: dict, camera: CameraModel, to_crs) -> FramePose | None:
+    from ground_tools.register.registration import true_pose
+
+    if record.get("true_lat") is None:
+        raise UserError(
+            "a frame has no true pose (true_lat, ...): only a simulated flight's log has them; "
+            "stitch a real flight from its geotags"
+        )
+    return true_pose(record, camera, to_crs)
 
 
 def geotags_exact_in_log(metadata: dict, gsd_m: float) -> bool:

@@ -130,6 +130,13 @@ def register(subparsers) -> None:
         "the companion: at X its frame budget is 1/X s of wall time, so keep X x the inference time "
         "well under a second",
     )
+    p.add_argument(
+        "--true-poses",
+        action="store_true",
+        help="score each flight with its frames at the true poses the simulator rendered them at (the "
+        "paper's exact geotags), not the vehicle's estimate: for --autopilot px4-sih, whose EKF is "
+        "decimetres and degrees off; the built-in vehicle's geotags are the truth already",
+    )
     p.add_argument("--model", type=Path, default=None, help="segmentation model (default: the shipped one)")
     p.add_argument(
         "--law-calibrated",
@@ -221,6 +228,7 @@ def run(args: argparse.Namespace) -> int:
         title="OverFOMO evaluation" + (" on PX4 SITL (SIH)" if args.autopilot == "px4-sih" else ""),
         px4_sitl=args.px4_sitl,
         speedup=args.speedup,
+        true_poses=args.true_poses,
     )
     if args.model is not None and not args.model.is_file():
         raise UserError(f"model {args.model} does not exist")

@@ -31,6 +31,13 @@ def register(subparsers) -> None:
         "--out", required=True, metavar="PATH", help="mission file to write: *.plan or *.waypoints"
     )
     p.add_argument(
+        "--no-home-row",
+        action="store_true",
+        help="a .waypoints file without QGC's home line, the take-off first: for PX4 through MAVProxy, whose "
+        "`wp load` uploads the home line as mission item 0, and PX4 rejects a mission whose take-off is not "
+        "its first item (ArduPilot wants the home line: keep it there)",
+    )
+    p.add_argument(
         "--planner",
         choices=("stc", "boustrophedon"),
         default="stc",
@@ -110,6 +117,8 @@ def run(args) -> int:
         )
     if not out.parent.is_dir():
         raise UserError(f"{out}: cannot write: folder {out.parent} does not exist")
+    if args.no_home_row and out.suffix.lower() != ".waypoints":
+        raise UserError("--no-home-row is for a .waypoints file (a .plan holds home apart from its items)")
     image = (
         parse_size(args.image, "--image", unit="pixels", example="640x480", integer=True)
         if args.image
@@ -153,7 +162,7 @@ def run(args) -> int:
             "hole; try another --heading"
         )
     mission = build_mission(plan, field, nominal_speed=args.nominal_speed, camera=camera, home=start)
-    write_mission(mission, out)
+    write_mission(mission, out, home_row=not args.no_home_row)
 
     seconds = plan.flight_time_s(args.nominal_speed)
     planner = "STC" if args.planner == "stc" else "boustrophedon"

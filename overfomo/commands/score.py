@@ -33,6 +33,13 @@ def register(subparsers) -> None:
     )
     parser.add_argument("--no-figures", action="store_true", help="write the JSON only")
     parser.add_argument("--no-ssim", action="store_true", help="skip the SSIM map (faster on large fields)")
+    parser.add_argument(
+        "--true-poses",
+        action="store_true",
+        help="a simulated flight's log only: stitch its frames at the true poses the simulator rendered "
+        "them at, unregistered (`overfomo stitch --true-poses`): the map the flight gave, without the "
+        "vehicle's position estimate between",
+    )
     parser.set_defaults(handler=run)
 
 
@@ -55,6 +62,7 @@ def run(args: argparse.Namespace) -> int:
                 model=args.model,
                 figures=not args.no_figures,
                 ssim=not args.no_ssim,
+                true_poses=args.true_poses,
             ),
             progress=progress,
         )

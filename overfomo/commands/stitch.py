@@ -61,6 +61,12 @@ def register(subparsers) -> None:
         "geo_x geo_y geo_z im_x im_y image_name [name] per observation): they tie the registered mosaic to "
         "the ground, removing the flight's common GNSS error (`overfomo gcp` makes one for a simulated flight)",
     )
+    parser.add_argument(
+        "--true-poses",
+        action="store_true",
+        help="a simulated flight only: place each frame at the true pose the simulator rendered it at "
+        "(its camera header's), unregistered, instead of at the vehicle's estimate",
+    )
     parser.set_defaults(handler=run)
 
 
@@ -87,6 +93,7 @@ def run(args: argparse.Namespace) -> int:
             register=not args.no_register,
             gnss_sigma_m=gnss_sigma,
             gcps=gcps,
+            true_poses=args.true_poses,
             progress=progress,
         )
     grid = result.grid

@@ -7,7 +7,8 @@ OUT/flights/NAME/METHOD-S/log/       the flight log (written through log.partial
 OUT/flights/NAME/METHOD-S/score/     mosaic.tif, score.json (the flight's result), figures/, and for the
                                      flights the SSIM comparison shows, display_maps.npz (its inputs)
 OUT/flights/NAME/METHOD-S/failed.json  why the last try failed (removed on success)
-OUT/vehicle.json                     the vehicle the flights fly (a resumed run must fly the same one)
+OUT/setup.json                       the vehicle the flights fly and how they are scored (a resumed run
+                                     must keep them)
 OUT/flights/NAME/METHOD-S/px4/       PX4's own folder for that flight (--autopilot px4-sih)
 OUT/results.csv, results.json        every flight's row
 OUT/figures/, report.md, report.html the evaluation's figures and report
@@ -51,8 +52,8 @@ class EvalPaths:
         return self.flight(spec) / "failed.json"
 
     @property
-    def vehicle(self) -> Path:
-        return self.out / "vehicle.json"
+    def setup(self) -> Path:
+        return self.out / "setup.json"
 
     @property
     def results_csv(self) -> Path:

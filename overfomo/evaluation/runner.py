@@ -81,7 +81,7 @@ def _run_evaluation(
     if len(set(names)) != len(names):
         raise UserError(f"fields named twice: {', '.join(sorted({n for n in names if names.count(n) > 1}))}")
     config.out.mkdir(parents=True, exist_ok=True)
-    check_vehicle(config, paths)
+    check_setup(config, paths)
     fields = {spec.name: prepare_field(spec, paths, progress=progress) for spec in field_specs}
     specs = flight_specs(config, names)
     done = [s for s in specs if paths.result(s).is_file()]
@@ -138,28 +138,32 @@ def _run_evaluation(
     )
 
 
-def check_vehicle(config: EvalConfig, paths: EvalPaths) -> None:
-    """Record the vehicle in OUT/vehicle.json, or refuse to resume OUT on another one: its flights would
-    be mixed in one table. A folder from before vehicle.json was flown on the built-in vehicle."""
-    vehicle = {"autopilot": config.autopilot, "speedup": config.speedup}
-    if paths.vehicle.is_file():
-        before = json.loads(paths.vehicle.read_text())
+def check_setup(config: EvalConfig, paths: EvalPaths) -> None:
+    """Record what every flight shares (the vehicle, and where the scoring places the frames) in
+    OUT/setup.json, or refuse to resume OUT with another: its flights would be mixed in one table. A folder
+    from before setup.json was flown on the built-in vehicle and scored from its geotags."""
+    setup = {"autopilot": config.autopilot, "speedup": config.speedup, "true_poses": config.true_poses}
+    if paths.setup.is_file():
+        before = json.loads(paths.setup.read_text())
     elif any(paths.out.glob("flights/*/*/log")):
-        before = {"autopilot": "builtin", "speedup": 1.0}
+        before = {"autopilot": "builtin", "speedup": 1.0, "true_poses": False}
     else:
-        before = vehicle
-    if before != vehicle:
+        before = setup
+    if before != setup:
         raise UserError(
-            f"--out {paths.out} holds flights on {describe_vehicle(before)}; this run would fly "
-            f"{describe_vehicle(vehicle)}: give another --out"
+            f"--out {paths.out} holds flights {describe_setup(before)}; this run would have them "
+            f"{describe_setup(setup)}: give another --out"
         )
-    write_json_atomic(paths.vehicle, vehicle)
+    write_json_atomic(paths.setup, setup)
 
 
-def describe_vehicle(vehicle: dict) -> str:
-    if vehicle["autopilot"] == "builtin":
-        return "the built-in vehicle"
-    return f"{vehicle['autopilot']} at speed factor {vehicle['speedup']:g}"
+def describe_setup(setup: dict) -> str:
+    vehicle = (
+        "on the built-in vehicle"
+        if setup["autopilot"] == "builtin"
+        else f"on {setup['autopilot']} at speed factor {setup['speedup']:g}"
+    )
+    return vehicle + (", scored at their true poses" if setup.get("true_poses") else "")
 
 
 class ThreadFlights:

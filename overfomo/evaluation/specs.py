@@ -172,6 +172,10 @@ class EvalConfig:
     autopilot: str = "builtin"
     px4_sitl: Path | None = None
     speedup: float = 1.0
+    # Score each flight with its frames at the true poses the simulator rendered them at (the paper's exact
+    # AirSim geotags), not the vehicle's estimate: PX4's EKF is decimetres and degrees off, and a 2 px
+    # placement error costs a quarter of the IoU crop, which would hide what the flight control did.
+    true_poses: bool = False
 
     def check(self) -> None:
         if not self.fields:
@@ -212,6 +216,10 @@ class EvalConfig:
             raise UserError(f"--gps-noise must be a non-negative number of metres, got {self.gps_noise_m!r}")
         if not (isinstance(self.gcp_markers, int) and 0 <= self.gcp_markers <= 9):
             raise UserError(f"--gcps must be 0 to 9 markers, got {self.gcp_markers!r}")
+        if self.true_poses and (self.gcp_markers or self.gps_noise_m):
+            raise UserError(
+                "--true-poses places the frames at the truth: --gcps and --gps-noise have no use then"
+            )
         if self.out.exists() and not self.out.is_dir():
             raise UserError(f"--out {self.out} exists and is not a folder")
         self.check_autopilot()

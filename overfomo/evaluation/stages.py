@@ -311,6 +311,7 @@ def flight_stage(spec: FlightSpec, ctx: EvalContext) -> FlightResult:
             and spec.speed == comparison_speed(ctx.config.speeds, ctx.config.ssim_speed),
             title=f"{spec.field}: {spec.key}",
             gcps=gcps,
+            true_poses=ctx.config.true_poses,
         ),
         segmenter=ctx.segmenter,
     )

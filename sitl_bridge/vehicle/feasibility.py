@@ -1,5 +1,5 @@
 """PX4's mission feasibility check (src/modules/navigator/MissionFeasibility/FeasibilityChecker.cpp), the
-parts a multicopter survey meets: MIS_TKO_LAND_REQ and the geofence. PX4 runs it after the upload was
+parts a multicopter survey meets: a take-off first, MIS_TKO_LAND_REQ and the geofence. PX4 runs it after the upload was
 ACKed ACCEPTED; a rejected mission stays stored, and AUTO.MISSION then only hovers ("No valid mission
 available, loitering"). Pure.
 """
@@ -7,7 +7,7 @@ available, loitering"). Pure.
 from __future__ import annotations
 
 from mission.geodesy import LocalFrame
-from mission.items import GLOBAL_FRAMES
+from mission.items import GLOBAL_FRAMES, takeoff_after_a_position
 from sitl_bridge.dialect import mavlink
 from sitl_bridge.vehicle.geofence import Geofence
 from sitl_bridge.vehicle.mission_item import MissionItem
@@ -71,6 +71,8 @@ def mission_rejection(
     frame: LocalFrame,
 ) -> str | None:
     """The STATUSTEXT PX4 sends when it rejects the mission, or None if the mission is feasible."""
+    if takeoff_after_a_position(item.command for item in items) is not None:
+        return "Mission rejected: takeoff not first waypoint item"
     rejection = takeoff_land_rejection(items, takeoff_land_req, landed=landed)
     if rejection is None and fence is not None:
         rejection = geofence_rejection(items, fence, frame)
