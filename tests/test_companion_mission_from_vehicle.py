@@ -10,24 +10,19 @@ refuses before arming, saying why. A vehicle that holds no mission: a one-line e
 from __future__ import annotations
 
 import asyncio
-import os
-import queue
 import re
-import shutil
-import subprocess
-import sys
 import threading
 import time
 from pathlib import Path
 
 import pytest
 from cli_fixtures import run_cli
+from mavproxy_fixtures import MavProxy
 from sitl_fixtures import lockstep_sitl
 
 from companion.flight.app import EXIT_OK, fly
 from companion.log.flight_log import read_flight_log
 
-MAVPROXY = shutil.which("mavproxy.py", path=str(Path(sys.executable).parent)) or shutil.which("mavproxy.py")
 NOMINAL = 3.0
 
 
@@ -48,59 +43,6 @@ def px4_waypoints(workdir, field_dir) -> Path:
     )
     assert done.returncode == 0, done.stderr
     return out
-
-
-class MavProxy:
-    """A real MAVProxy process on the bridge's GCS link, driven through its stdin; every output line kept."""
-
-    def __init__(self, port: int, cwd: Path):
-        self.proc = subprocess.Popen(
-            [MAVPROXY, f"--master=udpin:127.0.0.1:{port}"],
-            cwd=cwd,
-            stdin=subprocess.PIPE,
-            stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT,
-            text=True,
-            bufsize=1,
-            env={**os.environ, "MAVLINK20": "1"},
-        )
-        self.lines: list[str] = []
-        self._new: queue.Queue = queue.Queue()
-        threading.Thread(target=self._read, daemon=True).start()
-
-    def _read(self) -> None:
-        for line in self.proc.stdout:
-            self.lines.append(line.rstrip())
-            self._new.put(line.rstrip())
-
-    def send(self, command: str) -> None:
-        self.proc.stdin.write(command + "\n")
-        self.proc.stdin.flush()
-
-    def wait_for(self, pattern: str, timeout: float) -> re.Match:
-        regex = re.compile(pattern)
-        for line in self.lines:
-            if (match := regex.search(line)) is not None:
-                return match
-        deadline = time.monotonic() + timeout
-        while (left := deadline - time.monotonic()) > 0:
-            try:
-                line = self._new.get(timeout=left)
-            except queue.Empty:
-                break
-            if (match := regex.search(line)) is not None:
-                return match
-        raise AssertionError(
-            f"MAVProxy never printed /{pattern}/ within {timeout} s:\n" + "\n".join(self.lines[-40:])
-        )
-
-    def close(self) -> None:
-        self.proc.terminate()
-        try:
-            self.proc.wait(10)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait(5)
 
 
 def ground_speeds(lines: list[str]) -> list[float]:
@@ -133,12 +75,10 @@ ASK_EVERY_SIM_S = 10  # a crew's `status VFR_HUD`, once every this many simulate
 def gcs_flight(workdir, field_dir, model, px4_waypoints):
     """MAVProxy uploads the survey (without the home row, as PX4 needs it), the companion flies it with
     --mission-from-vehicle, MAVProxy watches."""
-    if MAVPROXY is None:
-        pytest.fail("mavproxy.py is not installed: `pip install -e .[dev]` installs MAVProxy")
     with lockstep_sitl(field_dir, gcs=True) as sitl:
         proxy_dir = workdir / "mavproxy"
         proxy_dir.mkdir()
-        mavproxy = MavProxy(sitl.gcs_port, proxy_dir)
+        mavproxy = MavProxy(f"udpin:127.0.0.1:{sitl.gcs_port}", proxy_dir)
         watching = threading.Event()
         asked = []
         missions = sitl.bridge.protocol.missions
@@ -286,7 +226,7 @@ def test_a_home_row_uploaded_by_mavproxy_is_rejected_as_px4_does_and_the_compani
     with lockstep_sitl(field_dir, gcs=True) as sitl:
         proxy_dir = tmp_path / "mavproxy"
         proxy_dir.mkdir()
-        mavproxy = MavProxy(sitl.gcs_port, proxy_dir)
+        mavproxy = MavProxy(f"udpin:127.0.0.1:{sitl.gcs_port}", proxy_dir)
         try:
             mavproxy.wait_for(r"Detected vehicle 1:1", 60)
             mavproxy.send(f"wp load {waypoints}")

@@ -76,7 +76,7 @@ def sitl_px4(field: Path, *extra: str, px4_sitl: str | Path | None = None, workd
         str(px4_sitl or PX4_SITL),
         "--px4-workdir",
         str(workdir),
-        *extra,
+        *(extra if "--instance" in extra else ("--instance", str(INSTANCE), *extra)),
         timeout=timeout,
     )
 
@@ -196,9 +196,37 @@ def test_no_px4_outlives_sitl(px4_field, tmp_path, ending):
 
 @pytest.fixture(scope="module")
 def px4_flight(px4_field, tmp_path_factory, model):
-    """The companion flies the synthetic field on PX4 SITL at PX4_SIM_SPEED_FACTOR 4."""
+    """The companion flies the synthetic field on PX4 SITL at PX4_SIM_SPEED_FACTOR 4, serving its live view,
+    which a watcher polls through the flight (/state, and each new frame's image)."""
+    import json
+    import threading
+    import urllib.request
+
     folder = tmp_path_factory.mktemp("px4-flight")
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        live_port = probe.getsockname()[1]
+    seen: list[dict] = []
+    images: dict[int, int] = {}  # frame seq -> HTTP status of its image
+    landed = threading.Event()
+
+    def watch() -> None:  # a crew's browser, reduced to its requests
+        while not landed.wait(0.5):
+            try:
+                with urllib.request.urlopen(f"http://127.0.0.1:{live_port}/state", timeout=5) as answer:
+                    state = json.loads(answer.read())
+                seen.append(state)
+                for frame in state["frames"][-1:]:
+                    if frame["image"] and frame["seq"] not in images:
+                        url = f"http://127.0.0.1:{live_port}/frame/{frame['seq']}"
+                        with urllib.request.urlopen(url, timeout=5) as image:
+                            images[frame["seq"]] = image.status
+            except OSError:
+                continue  # not serving yet, or already stopped
+
     proc, ready = start_sitl(px4_field, folder / "px4", "--speedup", str(SPEED_FACTOR), "--exit-on-landed")
+    watcher = threading.Thread(target=watch, daemon=True)
+    watcher.start()
     try:
         done = run_cli(
             "fly",
@@ -213,11 +241,15 @@ def px4_flight(px4_field, tmp_path_factory, model):
             str(NOMINAL),
             "--log",
             str(folder / "log"),
+            "--live-view",
+            f"127.0.0.1:{live_port}",
             "--no-progress",
             timeout=600,
         )
         sitl_code = proc.wait(120)
     finally:
+        landed.set()
+        watcher.join(10)
         if proc.poll() is None:
             proc.terminate()
             proc.wait(30)
@@ -229,6 +261,8 @@ def px4_flight(px4_field, tmp_path_factory, model):
         "log": read_flight_log(folder / "log"),
         "folder": folder,
         "ready": ready,
+        "live_states": seen,
+        "live_images": images,
     }
 
 
@@ -267,6 +301,17 @@ def test_px4_frames_come_one_a_simulated_second_segmented_at_px4s_true_pose(px4_
     assert float(np.median(errors)) < 0.5 and max(errors) < 1.5, (
         f"geotag error median {np.median(errors):.2f} m, worst {max(errors):.2f} m"
     )
+
+
+@NEEDS_PX4
+@pytest.mark.slow
+def test_the_live_view_follows_the_flight_on_px4(px4_flight):
+    states, images = px4_flight["live_states"], px4_flight["live_images"]
+    frames = [len(state["frames"]) for state in states]
+    assert len(states) >= 5 and frames == sorted(frames) and frames[-1] >= 10, frames
+    assert len(images) >= 5 and set(images.values()) == {200}
+    kinds = {event["kind"] for state in states for event in state["events"]}
+    assert {"mission_start", "survey"} <= kinds, kinds
 
 
 @NEEDS_PX4
@@ -418,3 +463,91 @@ def test_evaluate_flies_px4_side_by_side_and_scores_it_like_the_builtin_vehicle(
         assert on_px4["status"] == "ok" and on_px4["frames"] > 20
         for cls in ("iou_crop", "iou_weed"):
             assert on_px4[cls] == pytest.approx(on_builtin[cls], abs=0.1), (method, cls, on_px4, on_builtin)
+
+
+def mavproxy_upload_then_fly(field: Path, workdir: Path, waypoints: Path, model: Path, log: Path):
+    """PX4 SITL booted afresh, MAVProxy on its ground-station link uploading `waypoints` (`wp load`), then
+    `overfomo fly --mission-from-vehicle`: (fly's result, sitl's exit code, MAVProxy's items sent)."""
+    from mavproxy_fixtures import MavProxy
+
+    proc, _ = start_sitl(field, workdir / "px4", "--speedup", str(SPEED_FACTOR), "--exit-on-landed")
+    (workdir / "mavproxy").mkdir(parents=True)
+    mavproxy = MavProxy(f"udpout:127.0.0.1:{18570 + INSTANCE}", workdir / "mavproxy")  # PX4's GCS link
+    try:
+        mavproxy.wait_for(r"Detected vehicle", 60)
+        mavproxy.send(f"wp load {waypoints}")
+        sent = int(mavproxy.wait_for(r"Sent all (\d+) waypoints", 60).group(1))
+        mavproxy.wait_for(r"MISSION_ACK: TYPE_MISSION: ACCEPTED", 60)  # PX4 ACKs, then checks
+        done = run_cli(
+            "fly",
+            "--mission-from-vehicle",
+            "--connect",
+            f"udpin://0.0.0.0:{14540 + INSTANCE}",
+            "--auto-start",
+            "--model",
+            str(model),
+            "--nominal",
+            str(NOMINAL),
+            "--log",
+            str(log),
+            "--no-progress",
+            timeout=600,
+        )
+        if done.returncode == 0:
+            proc.wait(120)
+    finally:
+        mavproxy.close()
+        if proc.poll() is None:
+            proc.terminate()
+            proc.wait(30)
+    return done, proc.returncode, sent
+
+
+@pytest.fixture(scope="module")
+def px4_waypoints(px4_field, tmp_path_factory) -> dict[str, Path]:
+    folder = tmp_path_factory.mktemp("waypoints")
+    files = {}
+    for name, extra in (("with-home", []), ("px4", ["--no-home-row"])):
+        files[name] = folder / f"survey-{name}.waypoints"
+        done = run_cli(
+            "plan", str(px4_field), "--out", str(files[name]), "--nominal-speed", str(NOMINAL), *extra
+        )
+        assert done.returncode == 0, done.stderr
+    return files
+
+
+@NEEDS_PX4
+@pytest.mark.slow
+def test_px4_rejects_mavproxys_home_row_and_the_companion_says_so_before_arming(
+    px4_field, px4_waypoints, tmp_path, model
+):
+    """MAVProxy's `wp load` of a QGC WPL file sends its home row as item 0: PX4 rejects the mission ('takeoff
+    not first waypoint item', in its px4.log), and the companion refuses it before arming."""
+    done, _, _ = mavproxy_upload_then_fly(
+        px4_field, tmp_path, px4_waypoints["with-home"], model, tmp_path / "log"
+    )
+    assert "Mission rejected: takeoff not first waypoint item" in (tmp_path / "px4" / "px4.log").read_text()
+    one_line_error(done, "take-off at item 1, after a QGC WPL home row")
+    assert "arming" not in done.stdout and not (tmp_path / "log").exists()
+
+
+@NEEDS_PX4
+@pytest.mark.slow
+def test_mavproxy_owns_the_mission_on_px4_and_the_companion_flies_it(
+    px4_field, px4_waypoints, tmp_path, model
+):
+    """The file from `overfomo plan --no-home-row` PX4 takes from MAVProxy, and the companion flies it with
+    --mission-from-vehicle, uploading nothing."""
+    from companion.log.flight_log import read_flight_log
+
+    done, sitl_code, sent = mavproxy_upload_then_fly(
+        px4_field, tmp_path, px4_waypoints["px4"], model, tmp_path / "log"
+    )
+    assert done.returncode == 0 and "mission complete" in done.stdout, done.stdout[-2000:] + done.stderr
+    assert sitl_code == 0  # landed and disarmed
+    log = read_flight_log(tmp_path / "log")
+    kinds = [e["kind"] for e in log.events]
+    assert "uploaded" not in kinds and "mission_finished" in kinds
+    assert log.metadata["mission"]["from_vehicle"] is True and log.metadata["mission"]["first_item"] == 0
+    assert len(log.metadata["mission"]["items"]) == sent
+    assert any(f.get("adapting") and f["sent"] for f in log.frames)  # it adapted the speed

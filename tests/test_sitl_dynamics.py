@@ -22,7 +22,10 @@ ACCEPTED, DENIED = mavlink.MAV_RESULT_ACCEPTED, mavlink.MAV_RESULT_DENIED
 
 
 def make_vehicle(**overrides) -> SimVehicle:
-    params = ParamStore(overrides=overrides.pop("params", None))
+    """A vehicle that flies PX4's trajectory exactly (SIH_KDV 0): these tests are of the trajectory, the
+    navigator and the commander; the airframe's drag against the velocity loop, the default, has its own
+    (test_with_drag_*)."""
+    params = ParamStore(overrides={"SIH_KDV": 0.0} | (overrides.pop("params", None) or {}))
     return SimVehicle(VehicleConfig(home_lat=HOME[0], home_lon=HOME[1], **overrides), params)
 
 

@@ -107,6 +107,9 @@ def test_mavsdk_uploads_arms_takes_off_flies_the_mission_changes_speed_and_sees_
             camera_url="tcp://127.0.0.1:0",
             clock=ClockMode.SPEEDUP,
             speedup=10.0,
+            # the trajectory flown exactly, so that the speeds MAVSDK reports reach the commanded ones on
+            # these short legs (with the airframe's drag, SIH_KDV 0.95, they creep up along a leg, as on PX4)
+            params={"SIH_KDV": 0.0},
         )
     ).start()
     try:
