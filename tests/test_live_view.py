@@ -30,6 +30,7 @@ from pathlib import Path
 import aiohttp
 import numpy as np
 import pytest
+from ci_mode import missing
 from sitl_fixtures import free_port
 
 from companion.live.feed import CLIENT_QUEUE_LENGTH, LiveFeed
@@ -40,7 +41,6 @@ from companion.log.flight_log import FlightLogWriter, read_flight_log
 from mission.errors import UserError
 
 REPO = Path(__file__).resolve().parents[1]
-IN_CI = os.environ.get("CI", "").strip().lower() in ("1", "true", "yes")
 
 
 def metadata(field: Path | None = None) -> dict:
@@ -457,9 +457,7 @@ def chromium() -> str:
     reason = (
         "no Chromium to run the browser test: install Debian's `chromium` package (apt-get install chromium)"
     )
-    if IN_CI:
-        pytest.fail(f"{reason}; in CI the browser test must run, not skip")
-    pytest.skip(reason)
+    missing(reason)
 
 
 class Browser:

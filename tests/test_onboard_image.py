@@ -8,29 +8,22 @@ where .ci/run builds the image first, they fail instead."""
 from __future__ import annotations
 
 import json
-import os
 import re
 import shutil
 import subprocess
 from pathlib import Path
 
 import pytest
+from ci_mode import missing
 from sitl_fixtures import free_port, write_field
 from test_onboard_install import start_bridge
 
 IMAGE = "overfomo-companion"
-IN_CI = os.environ.get("CI") == "true"
 # Where the docs mount the board's log folder. (While the image declared VOLUME /data, a bind mount there
 # came up empty under buildah's chroot isolation; it declares none now.)
 MOUNT = "/data"
 # What `buildah run` itself adds to stderr when the command fails.
 BUILDAH_LINE = re.compile(r"(subprocess exited with status \d+|Error: exit status \d+)$")
-
-
-def missing(reason: str) -> None:
-    if IN_CI:
-        pytest.fail(reason)
-    pytest.skip(reason)
 
 
 @pytest.fixture(scope="module")

@@ -1,7 +1,7 @@
 """Real PX4 in the loop: `overfomo sitl --autopilot px4-sih` starts PX4 SITL (SIH, airframe 10040) over a
 field, with the camera at PX4's simulated true pose, and the companion flies it as it flies the built-in
 vehicle. PX4 comes from $OVERFOMO_PX4_SITL (.ci/run unpacks it); without it the flights skip, saying how
-to get it. The bad-input checks need no PX4: a folder without one, a px4 that exits at start or never
+to get it, and under CI=true they fail. The bad-input checks need no PX4: a folder without one, a px4 that exits at start or never
 gets ready (stand-ins), ports already taken.
 """
 
@@ -18,16 +18,26 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from ci_mode import IN_CI, missing
 from cli_fixtures import run_cli
 
 from mission.synth import write_synthetic_field
 
 PX4_SITL = os.environ.get("OVERFOMO_PX4_SITL")
-NEEDS_PX4 = pytest.mark.skipif(
-    not PX4_SITL,
-    reason="no PX4 SITL: set OVERFOMO_PX4_SITL to a PX4 build folder (bin/px4, etc/), e.g. PX4-Autopilot's "
-    "build/px4_sitl_default after `make px4_sitl_default` (README, 'Fly real PX4 SITL')",
+NO_PX4 = (
+    "no PX4 SITL: set OVERFOMO_PX4_SITL to a PX4 build folder (bin/px4, etc/), e.g. PX4-Autopilot's "
+    "build/px4_sitl_default after `make px4_sitl_default` (README, 'Fly real PX4 SITL'); .ci/run unpacks one"
 )
+# Without PX4 these skip, but under CI=true (where .ci/run unpacks PX4) they run and fail in require_px4
+NEEDS_PX4 = pytest.mark.skipif(not PX4_SITL and not IN_CI, reason=NO_PX4)
+
+
+def require_px4() -> str:
+    if not PX4_SITL:
+        missing(NO_PX4)
+    return PX4_SITL
+
+
 SPEED_FACTOR = 4  # PX4_SIM_SPEED_FACTOR: 3.7 x faster, the same speeds (the PX4 build's README)
 NOMINAL = 3.0
 # The flights' PX4 instance: off PX4's default 0, so a PX4 SITL or evaluation already on the machine keeps its
@@ -156,7 +166,7 @@ def start_sitl(field: Path, workdir: Path, *extra: str) -> tuple[subprocess.Pope
             "--autopilot",
             "px4-sih",
             "--px4-sitl",
-            PX4_SITL,
+            require_px4(),
             "--px4-workdir",
             str(workdir),
             "--instance",
@@ -437,7 +447,7 @@ def test_evaluate_flies_px4_side_by_side_and_scores_it_like_the_builtin_vehicle(
         "--autopilot",
         "px4-sih",
         "--px4-sitl",
-        PX4_SITL,
+        require_px4(),
         "--speedup",
         str(SPEED_FACTOR),
         "--jobs",
