@@ -65,3 +65,11 @@ def load_signing_key(path: Path | str) -> bytes:
     except OSError as exc:
         raise SigningKeyError(f"{path}: cannot read the signing key: {exc.strerror}") from None
     return parse_signing_key(data, str(path))
+
+
+SIGNING_EPOCH = 1420070400  # 2015-01-01 00:00 UTC, the MAVLink signing timestamp origin
+
+
+def signing_timestamp(now_s: float) -> int:
+    """MAVLink signing time: 10 us units since 2015-01-01."""
+    return int((now_s - SIGNING_EPOCH) * 100_000)

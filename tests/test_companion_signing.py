@@ -230,7 +230,8 @@ def test_the_router_passes_only_good_signatures_and_signs_what_mavsdk_sends():
     key, and the vehicle's side gets MAVSDK's plain frame signed with it."""
     from pymavlink.dialects.v20 import common as mavlink
 
-    from companion.link.signing import SigningRouter, signing_timestamp
+    from companion.link.signing import SigningRouter
+    from mission.signing_key import signing_timestamp
 
     key = bytes(range(32))
     vehicle_port = free_port()

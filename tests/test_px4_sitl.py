@@ -561,3 +561,101 @@ def test_mavproxy_owns_the_mission_on_px4_and_the_companion_flies_it(
     assert log.metadata["mission"]["from_vehicle"] is True and log.metadata["mission"]["first_item"] == 0
     assert len(log.metadata["mission"]["items"]) == sent
     assert any(f.get("adapting") and f["sent"] for f in log.frames)  # it adapted the speed
+
+
+def px4_acks(gcs, key: bytes | None, *, within_s: float = 4.0) -> bool:
+    """Whether PX4 (instance INSTANCE) acknowledges a COMMAND_LONG that a ground station sends signed with
+    `key`, or unsigned (None). One socket for every probe: PX4 answers the first address it heard on a link.
+    The frames are packed apart from `gcs`, which reads without checking signatures, so an answer counts
+    whatever key the probe used."""
+    from pymavlink.dialects.v20 import common as mavlink2
+
+    from mission.signing_key import signing_timestamp
+
+    packer = mavlink2.MAVLink(None, srcSystem=250, srcComponent=mavlink2.MAV_COMP_ID_MISSIONPLANNER)
+    if key is not None:
+        packer.signing.secret_key, packer.signing.sign_outgoing = key, True
+        packer.signing.link_id, packer.signing.timestamp = 1, signing_timestamp(time.time())
+    command = packer.command_long_encode(
+        INSTANCE + 1,
+        1,
+        mavlink2.MAV_CMD_REQUEST_MESSAGE,
+        0,
+        mavlink2.MAVLINK_MSG_ID_AUTOPILOT_VERSION,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+    )
+    deadline = time.monotonic() + within_s
+    while time.monotonic() < deadline:
+        gcs.write(command.pack(packer))
+        ack = gcs.recv_match(type="COMMAND_ACK", blocking=True, timeout=0.5)
+        if ack is not None and ack.command == mavlink2.MAV_CMD_REQUEST_MESSAGE:
+            return True
+    return False
+
+
+@NEEDS_PX4
+@pytest.mark.slow
+def test_the_companion_flies_px4_signed_and_px4_answers_no_unsigned_command(px4_field, tmp_path, model):
+    """`sitl --signing-key` installs the key in PX4 before it boots; PX4 then answers only signed commands,
+    and the companion, signing through its router, flies the survey on it."""
+    from companion.log.flight_log import read_flight_log
+    from mission.signing_key import load_signing_key
+
+    key_file = tmp_path / "key.txt"
+    key_file.write_text("ab" * 32 + "\n")
+    key = load_signing_key(key_file)
+    proc, _ = start_sitl(
+        px4_field,
+        tmp_path / "px4",
+        "--speedup",
+        str(SPEED_FACTOR),
+        "--exit-on-landed",
+        "--signing-key",
+        str(key_file),
+    )
+    os.environ.setdefault("MAVLINK20", "1")  # signing is MAVLink 2's
+    from pymavlink import mavutil
+
+    gcs = mavutil.mavlink_connection(
+        f"udpout:127.0.0.1:{18570 + INSTANCE}", dialect="common"
+    )  # PX4's GCS link
+    try:
+        unsigned, wrong, signed = (
+            px4_acks(gcs, None),
+            px4_acks(gcs, bytes(32 * [7])),
+            px4_acks(gcs, key),
+        )
+        gcs.close()
+        done = run_cli(
+            "fly",
+            "--field",
+            str(px4_field),
+            "--connect",
+            f"udpin://0.0.0.0:{14540 + INSTANCE}",
+            "--auto-start",
+            "--model",
+            str(model),
+            "--nominal",
+            str(NOMINAL),
+            "--signing-key",
+            str(key_file),
+            "--log",
+            str(tmp_path / "log"),
+            "--no-progress",
+            timeout=600,
+        )
+        sitl_code = proc.wait(120)
+    finally:
+        if proc.poll() is None:
+            proc.terminate()
+            proc.wait(30)
+    assert (unsigned, wrong, signed) == (False, False, True)
+    assert done.returncode == 0 and "mission complete" in done.stdout, done.stdout[-2000:] + done.stderr
+    assert sitl_code == 0
+    log = read_flight_log(tmp_path / "log")
+    assert any(f["sent"] and f["ack_ms"] is not None for f in log.frames)  # signed speed commands, acked

@@ -24,10 +24,10 @@ import time
 from dataclasses import dataclass
 
 from mission.errors import UnreachableError, UserError
+from mission.signing_key import signing_timestamp
 
 log = logging.getLogger(__name__)
 
-SIGNING_EPOCH = 1420070400  # 2015-01-01 00:00 UTC, the MAVLink signing timestamp origin
 COMPANION_LINK_ID = 1  # the signing link id of our frames (the vehicle tracks timestamps per link id)
 
 
@@ -51,11 +51,6 @@ def mavutil_address(url: str) -> tuple[str, int | None]:
     raise UserError(
         f"--signing-key cannot sign a {scheme}:// link; use udpin://, udpout://, tcpout:// or serial://"
     )
-
-
-def signing_timestamp(now_s: float) -> int:
-    """MAVLink signing time: 10 us units since 2015-01-01."""
-    return int((now_s - SIGNING_EPOCH) * 100_000)
 
 
 @dataclass

@@ -174,7 +174,8 @@ def register(subparsers) -> None:
     parser.add_argument(
         "--signing-key",
         metavar="FILE",
-        help="MAVLink 2 signing: 64 hex digits or a passphrase; unsigned messages are ignored",
+        help="MAVLink 2 signing: 64 hex digits or a passphrase; unsigned messages are ignored (px4-sih: the "
+        "key is installed in PX4 before it boots, which then signs and checks every link)",
     )
     parser.add_argument(
         "--px4",
@@ -213,7 +214,6 @@ NOT_FOR_PX4 = (
     ("gps_noise", "0", "SIH's sensor noise is PX4's own"),
     ("fault", [], "PX4 has its own failure injection (SYS_FAILURE_EN, `failure` command)"),
     ("px4", "main", "this is PX4 itself"),
-    ("signing_key", None, "signing on PX4 SITL is not wired up yet"),
     ("seed", 0, "SIH is deterministic"),
 )
 
@@ -254,6 +254,7 @@ def run_px4_sih(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from mission.frame_stream import parse_tcp_url
+    from mission.signing_key import load_signing_key
     from sitl_bridge.autopilots.px4 import Px4SihConfig, check_sitl_dir
     from sitl_bridge.autopilots.run import Px4SihRun, RealSitlConfig
 
@@ -287,6 +288,7 @@ def run_px4_sih(args: argparse.Namespace) -> int:
         ready_timeout_s=positive_number(args.ready_timeout, "--ready-timeout")
         if args.ready_timeout
         else DEFAULT_READY_TIMEOUT_S,
+        signing_key=load_signing_key(args.signing_key) if args.signing_key else None,
     )
     config = RealSitlConfig(
         field_dir=Path(args.field),

@@ -58,6 +58,7 @@ class Px4SihConfig:
     battery_minutes: float = DEFAULT_BATTERY_MINUTES
     params: dict[str, float] = field(default_factory=dict)
     ready_timeout_s: float = DEFAULT_READY_TIMEOUT_S
+    signing_key: bytes | None = None  # MAVLink 2 signing: installed before boot, enforced on every link
 
     @property
     def ports(self) -> Px4Ports:
@@ -121,6 +122,27 @@ def px4_environment(config: Px4SihConfig) -> dict[str, str]:
     return env
 
 
+SIGNING_KEY_FILE = Path("mavlink") / "mavlink-signing-key.bin"  # in PX4's storage folder, its working folder
+
+
+def install_signing_key(workdir: Path, key: bytes, now_s: float) -> Path:
+    """Give PX4 its MAVLink 2 signing key as SETUP_SIGNING would store it: the 32-byte secret, then the
+    8-byte initial timestamp (little-endian, 10 us since 2015). With a key PX4 signs everything it sends
+    and accepts only signed messages, but HEARTBEAT, RADIO_STATUS, ADSB_VEHICLE and COLLISION, on every link
+    (PX4's mavlink_sign_control.cpp; docs.px4.io "Message Signing")."""
+    import struct
+
+    from mission.signing_key import signing_timestamp
+
+    if len(key) != 32:
+        raise UserError(f"a MAVLink signing key has 32 bytes, got {len(key)}")
+    path = Path(workdir) / SIGNING_KEY_FILE
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(key + struct.pack("<Q", signing_timestamp(now_s)))
+    path.chmod(0o600)
+    return path
+
+
 def start_px4(config: Px4SihConfig, *, tcp_ports: tuple[int, ...] = ()) -> SitlProcess:
     """PX4 started and ready for take-off, or a UserError (and nothing left running): a folder without PX4,
     ports taken (PX4's, and `tcp_ports` of the caller's), a px4 that exits at start, or one not ready within
@@ -135,6 +157,10 @@ def start_px4(config: Px4SihConfig, *, tcp_ports: tuple[int, ...] = ()) -> SitlP
     ports = config.ports
     check_ports_free(udp=(*ports.bound_by_px4, ports.truth_remote), tcp=tcp_ports)
     sitl_dir = Path(config.sitl_dir).resolve()
+    if config.signing_key is not None:
+        import time
+
+        install_signing_key(config.workdir, config.signing_key, time.time())
     process = SitlProcess(
         [str(sitl_dir / "bin" / "px4"), "-d", "-i", str(config.instance), str(sitl_dir / "etc")],
         config.workdir,

@@ -15,11 +15,10 @@ from typing import Protocol
 from urllib.parse import urlparse
 
 from mission.errors import UserError
+from mission.signing_key import signing_timestamp
 from sitl_bridge.dialect import mavlink
 
 log = logging.getLogger(__name__)
-
-SIGNING_EPOCH = 1420070400  # 2015-01-01, the MAVLink signing timestamp origin
 
 
 class LinkOwner(Protocol):
@@ -74,7 +73,7 @@ class Link:
             mav.signing.secret_key = key
             mav.signing.link_id = self.index & 0xFF
             mav.signing.sign_outgoing = True
-            mav.signing.timestamp = int((time.time() - SIGNING_EPOCH) * 100_000)
+            mav.signing.timestamp = signing_timestamp(time.time())
         return mav
 
     async def open(self) -> None:
