@@ -80,6 +80,18 @@ def test_frames_that_stop_bring_nominal_within_two_seconds_once():
     assert not p.stale
 
 
+def test_frames_acted_on_late_keep_the_watchdog_quiet_while_they_keep_coming():
+    # PX4 does not wait: each frame's metrics come `late_s` of vehicle time after its capture (0.36 s at
+    # speed factor 2 with 180 ms of inference). Counted from the capture, the next frame looked 1.36 s away.
+    p = planner()
+    p.start(0.0)
+    for k in range(1, 6):
+        decision = p.on_frame(float(k), *LUSH, late_s=0.36)
+        assert decision.fallback is None
+        assert p.tick(k + 1.35) is None  # the next frame's capture + 0.35: not stopped
+    assert p.tick(5.36 + 1.31) is not None  # frames that really stop still bring nominal
+
+
 def test_floor_raises_targets():
     p = planner()
     p.start(0.0)

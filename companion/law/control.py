@@ -172,7 +172,11 @@ class SpeedPlanner:
             law_speed = float(self.law.step(cr, cl))
         except ValueError as exc:
             return self._fall_back(f"the law refused the metrics: {exc}")
-        self.last_good_t = t
+        # The watchdog counts from when the frame was acted on, not captured: on a vehicle that does not wait
+        # (PX4, a real one) the next frame's metrics come a whole inference after its capture, and counted
+        # from the capture a 1 Hz stream looked stopped whenever inference took more than 0.3 s of vehicle
+        # time (PX4 SITL at speed factor 2, 180 ms a frame: a fallback every second, the law reset each time)
+        self.last_good_t = t + (late_s if late_s is not None and late_s > 0 else 0.0)
         self.stale = False
         self.target = self.clamped(law_speed)
         return FrameDecision(target=self.target, G=G, law_speed=law_speed, fallback=None)
