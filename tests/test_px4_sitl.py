@@ -537,7 +537,8 @@ def test_px4_rejects_mavproxys_home_row_and_the_companion_says_so_before_arming(
         px4_field, tmp_path, px4_waypoints["with-home"], model, tmp_path / "log"
     )
     assert "Mission rejected: takeoff not first waypoint item" in (tmp_path / "px4" / "px4.log").read_text()
-    one_line_error(done, "take-off at item 1, after a QGC WPL home row")
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert "take-off at item 1, after a QGC WPL home row" in done.stderr.strip().splitlines()[-1], done.stderr
     assert "arming" not in done.stdout and not (tmp_path / "log").exists()
 
 
