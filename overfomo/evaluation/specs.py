@@ -245,6 +245,11 @@ class EvalConfig:
             raise UserError("--ray flies the built-in vehicle only: PX4 instances are numbered per machine")
         if self.jobs > MAX_INSTANCE + 1:
             raise UserError(f"--jobs {self.jobs}: at most {MAX_INSTANCE + 1} PX4 instances run side by side")
+        if not (self.true_poses or self.gcp_markers):
+            log.warning(
+                "PX4's geotags are its EKF's (decimetres and degrees off): mosaics stitched from them score far "
+                "below the flight; give --true-poses to score the flight control, or --gcps 5 for a crew's mosaic"
+            )
 
 
 def default_jobs() -> int:
