@@ -5,7 +5,8 @@
 DIR holds ArduCopter SITL's `arducopter` and `copter.parm` (ArduPilot's `./waf copter` build). For each
 nominal speed (WPNAV_SPEED) it flies a mission of two 60 m legs out and back (item 0 home, 1 a NAV_TAKEOFF
 to 10 m, 2-4 the legs' ends) and, 20 m into the first leg, sends DO_CHANGE_SPEED (ground speed) to the
-nominal - 1 m/s. It prints the ground speed (VFR_HUD) just before the command, 3 and 6 s after it, at the
+nominal plus each of --changes (default -1 and +1 m/s, one flight each). It prints the ground speed
+(GLOBAL_POSITION_INT) just before the command, 3 and 6 s after it, at the
 leg's end, on the next leg, and how long after the command the speed first came within 0.3 m/s of the
 new one. ArduCopter runs in a temporary folder and is stopped at the end; times are simulated seconds.
 """
@@ -28,8 +29,7 @@ from pymavlink import mavutil
 HOME = (50.6144, 6.9896, 100.0)
 LEG_M = 60.0
 COMMAND_AT_M = 20.0
-COPTER_GUIDED = 4  # ArduCopter's custom modes
-COPTER_AUTO = 3
+COPTER_GUIDED = 4  # ArduCopter's custom mode
 
 
 def offset(north_m: float) -> tuple[float, float]:
@@ -169,9 +169,7 @@ def fly_one(link, nominal: float, change: float) -> dict:
     samples, sent_t, current = [], None, 0  # (t, north, ground speed, current item)
     end = time.monotonic() + 600
     while time.monotonic() < end:
-        msg = link.recv_match(
-            type=["GLOBAL_POSITION_INT", "VFR_HUD", "MISSION_CURRENT"], blocking=True, timeout=2
-        )
+        msg = link.recv_match(type=["GLOBAL_POSITION_INT", "MISSION_CURRENT"], blocking=True, timeout=2)
         if msg is None:
             continue
         if msg.get_type() == "MISSION_CURRENT":
@@ -230,7 +228,7 @@ def main(argv: list[str] | None = None) -> int:
         proc = start_copter(Path(folder), workdir, args.speedup)
         try:
             link = connect()
-            for message in ("GLOBAL_POSITION_INT", "VFR_HUD", "MISSION_CURRENT", "HEARTBEAT"):
+            for message in ("GLOBAL_POSITION_INT", "MISSION_CURRENT", "HEARTBEAT"):
                 stream(link, getattr(mavutil.mavlink, f"MAVLINK_MSG_ID_{message}"), 10)
             rows.append(fly_one(link, nominal, change))
         finally:

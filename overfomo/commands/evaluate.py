@@ -15,7 +15,8 @@ DESCRIPTION = """\
 Run the paper's evaluation (section 4): for every field, nominal speed and method, plan the coverage path,
 fly it in the SITL bridge in lockstep or, with --autopilot px4-sih, on real PX4 SITL (several flights in
 parallel, each on its own ports), stitch the frames, segment the mosaic and score it (IoU crop and weed,
-flight time, coverage, SSIM); with --ideal also STC-PA at 2 m/s without blur per field. Results: OUT/results.csv, OUT/results.json, OUT/figures/ and OUT/report.md.
+flight time, coverage, SSIM); with --ideal also STC-PA at 2 m/s without blur per field. Results:
+OUT/results.csv, OUT/results.json, OUT/figures/ and OUT/report.md.
 
 Resumable: a flight whose OUT/flights/FIELD/METHOD-SPEED/score/score.json exists is not flown again, so
 rerunning the same command after an interruption or a failed flight does only what is missing.

@@ -7,12 +7,11 @@ available, loitering"). Pure.
 from __future__ import annotations
 
 from mission.geodesy import LocalFrame
-from mission.items import GLOBAL_FRAMES, takeoff_after_a_position
+from mission.items import GLOBAL_FRAMES, TAKEOFF_COMMANDS, takeoff_after_a_position
 from sitl_bridge.dialect import mavlink
 from sitl_bridge.vehicle.geofence import Geofence
 from sitl_bridge.vehicle.mission_item import MissionItem
 
-TAKEOFF_COMMANDS = (mavlink.MAV_CMD_NAV_TAKEOFF, mavlink.MAV_CMD_NAV_VTOL_TAKEOFF)
 LAND_COMMANDS = (mavlink.MAV_CMD_NAV_LAND, mavlink.MAV_CMD_NAV_VTOL_LAND)
 # Items whose position the vehicle flies to (PX4 checks every item with a position against the fence).
 FLOWN_COMMANDS = (
