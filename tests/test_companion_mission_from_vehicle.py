@@ -127,6 +127,25 @@ def gcs_flight(workdir, field_dir, model, px4_waypoints):
             (proxy_dir / "output.txt").write_text("\n".join(mavproxy.lines) + "\n")  # a post-mortem
 
 
+def fly_the_vehicles_mission(sitl, model: Path, log_dir: Path, *extra: str):
+    """`overfomo fly --mission-from-vehicle` against the lockstep bridge `sitl`, as a user runs it."""
+    return run_cli(
+        "fly",
+        "--mission-from-vehicle",
+        *extra,
+        "--connect",
+        sitl.connect_url,
+        "--camera",
+        sitl.camera_url,
+        "--model",
+        str(model),
+        "--log",
+        str(log_dir),
+        "--no-progress",
+        timeout=120,
+    )
+
+
 # --- the home row, recognised (pure) ------------------------------------------------------------------------
 
 
@@ -232,21 +251,7 @@ def test_a_home_row_uploaded_by_mavproxy_is_rejected_as_px4_does_and_the_compani
             mavproxy.send(f"wp load {waypoints}")
             mavproxy.wait_for(r"MISSION_ACK: TYPE_MISSION: ACCEPTED", 30)  # PX4 ACKs, then checks
             mavproxy.wait_for(r"Mission rejected: takeoff not first waypoint item", 10)
-            done = run_cli(
-                "fly",
-                "--mission-from-vehicle",
-                "--auto-start",
-                "--connect",
-                sitl.connect_url,
-                "--camera",
-                sitl.camera_url,
-                "--model",
-                str(model),
-                "--log",
-                str(log_dir),
-                "--no-progress",
-                timeout=120,
-            )
+            done = fly_the_vehicles_mission(sitl, model, log_dir, "--auto-start")
         finally:
             mavproxy.close()
         assert not sitl.bridge.vehicle.commander.armed
@@ -301,20 +306,7 @@ def test_mavproxy_watches_mode_mission_progress_and_speed(gcs_flight):
 def test_a_vehicle_without_a_mission_is_a_one_line_error(workdir, field_dir, model, tmp_path):
     log_dir = tmp_path / "log"
     with lockstep_sitl(field_dir) as sitl:
-        done = run_cli(
-            "fly",
-            "--mission-from-vehicle",
-            "--connect",
-            sitl.connect_url,
-            "--camera",
-            sitl.camera_url,
-            "--model",
-            str(model),
-            "--log",
-            str(log_dir),
-            "--no-progress",
-            timeout=120,
-        )
+        done = fly_the_vehicles_mission(sitl, model, log_dir)
     assert done.returncode == 2, done.stderr
     lines = done.stderr.strip().splitlines()
     assert "holds no mission" in lines[-1] and "Traceback" not in done.stderr, done.stderr

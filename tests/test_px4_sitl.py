@@ -183,6 +183,33 @@ def start_sitl(field: Path, workdir: Path, *extra: str) -> tuple[subprocess.Pope
     return proc, line
 
 
+def fly_on_px4(model: Path, log: Path, *args: str) -> subprocess.CompletedProcess:
+    """`overfomo fly` on PX4 instance INSTANCE, auto-started at NOMINAL; `args` say what to fly (--field F,
+    --mission-from-vehicle) and anything more."""
+    return run_cli(
+        "fly",
+        *args,
+        "--connect",
+        f"udpin://0.0.0.0:{14540 + INSTANCE}",
+        "--auto-start",
+        "--model",
+        str(model),
+        "--nominal",
+        str(NOMINAL),
+        "--log",
+        str(log),
+        "--no-progress",
+        timeout=600,
+    )
+
+
+def stop_sitl(proc: subprocess.Popen) -> None:
+    """End an `overfomo sitl` still running (and with it PX4)."""
+    if proc.poll() is None:
+        proc.terminate()
+        proc.wait(30)
+
+
 @NEEDS_PX4
 @pytest.mark.slow
 @pytest.mark.parametrize("ending", ["SIGTERM", "parent killed"])
@@ -238,31 +265,14 @@ def px4_flight(px4_field, tmp_path_factory, model):
     watcher = threading.Thread(target=watch, daemon=True)
     watcher.start()
     try:
-        done = run_cli(
-            "fly",
-            "--field",
-            str(px4_field),
-            "--connect",
-            f"udpin://0.0.0.0:{14540 + INSTANCE}",
-            "--auto-start",
-            "--model",
-            str(model),
-            "--nominal",
-            str(NOMINAL),
-            "--log",
-            str(folder / "log"),
-            "--live-view",
-            f"127.0.0.1:{live_port}",
-            "--no-progress",
-            timeout=600,
+        done = fly_on_px4(
+            model, folder / "log", "--field", str(px4_field), "--live-view", f"127.0.0.1:{live_port}"
         )
         sitl_code = proc.wait(120)
     finally:
         landed.set()
         watcher.join(10)
-        if proc.poll() is None:
-            proc.terminate()
-            proc.wait(30)
+        stop_sitl(proc)
     from companion.log.flight_log import read_flight_log
 
     return {
@@ -488,28 +498,12 @@ def mavproxy_upload_then_fly(field: Path, workdir: Path, waypoints: Path, model:
         mavproxy.send(f"wp load {waypoints}")
         sent = int(mavproxy.wait_for(r"Sent all (\d+) waypoints", 60).group(1))
         mavproxy.wait_for(r"MISSION_ACK: TYPE_MISSION: ACCEPTED", 60)  # PX4 ACKs, then checks
-        done = run_cli(
-            "fly",
-            "--mission-from-vehicle",
-            "--connect",
-            f"udpin://0.0.0.0:{14540 + INSTANCE}",
-            "--auto-start",
-            "--model",
-            str(model),
-            "--nominal",
-            str(NOMINAL),
-            "--log",
-            str(log),
-            "--no-progress",
-            timeout=600,
-        )
+        done = fly_on_px4(model, log, "--mission-from-vehicle")
         if done.returncode == 0:
             proc.wait(120)
     finally:
         mavproxy.close()
-        if proc.poll() is None:
-            proc.terminate()
-            proc.wait(30)
+        stop_sitl(proc)
     return done, proc.returncode, sent
 
 
@@ -632,29 +626,10 @@ def test_the_companion_flies_px4_signed_and_px4_answers_no_unsigned_command(px4_
             px4_acks(gcs, key),
         )
         gcs.close()
-        done = run_cli(
-            "fly",
-            "--field",
-            str(px4_field),
-            "--connect",
-            f"udpin://0.0.0.0:{14540 + INSTANCE}",
-            "--auto-start",
-            "--model",
-            str(model),
-            "--nominal",
-            str(NOMINAL),
-            "--signing-key",
-            str(key_file),
-            "--log",
-            str(tmp_path / "log"),
-            "--no-progress",
-            timeout=600,
-        )
+        done = fly_on_px4(model, tmp_path / "log", "--field", str(px4_field), "--signing-key", str(key_file))
         sitl_code = proc.wait(120)
     finally:
-        if proc.poll() is None:
-            proc.terminate()
-            proc.wait(30)
+        stop_sitl(proc)
     assert (unsigned, wrong, signed) == (False, False, True)
     assert done.returncode == 0 and "mission complete" in done.stdout, done.stdout[-2000:] + done.stderr
     assert sitl_code == 0
