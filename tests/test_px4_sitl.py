@@ -141,12 +141,13 @@ def test_flags_px4_has_no_use_for_are_refused(px4_field, tmp_path):
     folder = fake_px4(tmp_path / "px4", "exit 0")
     for flags, message in (
         (["--lockstep"], "--lockstep does not apply to --autopilot px4-sih"),
+        (["--ardupilot-sitl", "x"], "--ardupilot-sitl is for --autopilot ardupilot-sitl"),
         (["--wind", "4"], "--wind does not apply"),
         (["--gcs", "udpout://127.0.0.1:14999"], "always sends to udpout://127.0.0.1:14550"),
     ):
         one_line_error(sitl_px4(px4_field, *flags, px4_sitl=folder, workdir=tmp_path / "run"), message)
     one_line_error(
-        run_cli("sitl", "--field", str(px4_field), "--px4-workdir", "w"), "is for --autopilot px4-sih"
+        run_cli("sitl", "--field", str(px4_field), "--px4-workdir", "w"), "is for a real autopilot"
     )
 
 

@@ -43,10 +43,12 @@ from companion.flight.preflight import (
     check_inputs,
     mission_for_home,
     mission_from_vehicle,
+    mission_with_home_item,
     plan_for_vehicle,
 )
 from companion.law.control import MISSION_MODE, SpeedPlanner
 from companion.law.file import LoadedLaw
+from companion.link.autopilot import ARDUPILOT
 from companion.link.mavsdk_native import CommandFailed
 from companion.link.mission_transfer import download_vehicle_mission, to_mavsdk_item, upload_and_verify
 from companion.link.signing import SigningRouter, mavutil_address
@@ -129,14 +131,18 @@ async def fly(config: FlyConfig, *, segmenter: Segmenter | None = None, progress
             router.start()
         await link.connect()
         home = await link.wait_ready()
+        autopilot = link.state.autopilot
         if inputs.mission is None:  # --mission-from-vehicle: the ground station's, as the vehicle holds it
             mission = mission_from_vehicle(
                 await download_vehicle_mission(link, on_event=events),
                 home,
                 max_home_distance_m=config.max_home_distance_m,
+                autopilot=autopilot,
             )
         else:
             mission = mission_for_home(inputs, home, max_home_distance_m=config.max_home_distance_m)
+            if autopilot == ARDUPILOT:  # its item 0 is home: the survey goes from item 1
+                mission = mission_with_home_item(mission, home)
         plan = plan_for_vehicle(inputs, mission, home, await link.speed_limit())
         log_dir = config.log_dir or default_log_dir()
         events.writer = _open_log(
@@ -263,7 +269,9 @@ class Flight:
         else:
             events("upload", f"uploading {len(self.raw_mission)} mission items")
             try:
-                await upload_and_verify(link, self.raw_mission, on_event=events)
+                await upload_and_verify(
+                    link, self.raw_mission, on_event=events, ardupilot=link.state.autopilot == ARDUPILOT
+                )
             except CommandFailed as exc:
                 raise LinkError(f"the vehicle did not take the mission: {exc}") from None
             events("uploaded", "mission uploaded and verified")
@@ -332,7 +340,8 @@ class Flight:
                 events("resume_failed", f"could not set the mission to item {resume_at}: {exc}")
                 return self._finish(f"resume failed: {exc}", EXIT_ABORTED)
         if not self.config.auto_start:
-            events("waiting", "mission uploaded: waiting for the pilot to start it (AUTO.MISSION)")
+            mission_mode = "AUTO" if link.state.autopilot == ARDUPILOT else "AUTO.MISSION"
+            events("waiting", f"mission uploaded: waiting for the pilot to start it ({mission_mode})")
             if not await pipeline.wait_until(lambda s: s.mode == MISSION_MODE, self.config.start_timeout_s):
                 return self._finish(
                     f"the pilot did not start the mission within {self.config.start_timeout_s:.0f} s",
@@ -340,6 +349,8 @@ class Flight:
                 )
             events("mission_start", "the pilot started the mission")
             return True
+        if link.state.autopilot == ARDUPILOT:
+            return await self._start_ardupilot()
         try:
             for attempt in range(1, 4):
                 events("arm", "arming")
@@ -364,6 +375,22 @@ class Flight:
             if link.state.in_air:
                 await self.control.return_to_launch("start failed")
             return self._finish(f"start failed: {exc}", EXIT_ABORTED)
+        return True
+
+    async def _start_ardupilot(self) -> bool:
+        """ArduPilot's way into a mission from the ground: arm in GUIDED, MAV_CMD_MISSION_START (AUTO, which
+        flies the mission's take-off item)."""
+        link, pipeline, events = self.link, self.pipeline, self.events
+        try:
+            events("arm", "arming in GUIDED")
+            events("mission_start", "starting the mission (MAV_CMD_MISSION_START: AUTO, taking off)")
+            await pipeline.while_awaiting(link.arm_into_mission())
+        except CommandFailed as exc:
+            events("start_failed", f"could not start the flight: {exc}")
+            return self._finish(f"start failed: {exc}", EXIT_ABORTED)
+        if not await pipeline.wait_until(lambda s: s.in_air, 60.0):
+            return self._finish("the vehicle did not take off within 60 s", EXIT_ABORTED)
+        self.control.takeoff_t = link.vehicle_time
         return True
 
     def _view(self) -> VehicleView:
@@ -418,7 +445,12 @@ class Flight:
         try:
             await self.link.wait_ready()
             await self.pipeline.while_awaiting(
-                upload_and_verify(self.link, self.raw_mission, on_event=self.events)
+                upload_and_verify(
+                    self.link,
+                    self.raw_mission,
+                    on_event=self.events,
+                    ardupilot=self.link.state.autopilot == ARDUPILOT,
+                )
             )
         except (LinkError, CommandFailed) as exc:
             return self._finish(f"could not resume after the autopilot restarted: {exc}", EXIT_ABORTED)

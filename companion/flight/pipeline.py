@@ -163,7 +163,7 @@ class FramePipeline:
         await control.settle()  # the vehicle's state as of the capture: mode, mission progress
         adapting = control.adapting
         # what the frame is decided on, as logged (a pilot's command may change the mode meanwhile)
-        mode, mission_current = link.state.mode, link.state.mission_current
+        mode, mission_current = link.state.mode_name, link.state.mission_current
         analysis, failure, infer_s = await self._infer(frame.image, t)
         cr, cl = (analysis.cr, analysis.cl) if analysis is not None else (None, None)
         law_cr, true_cr = cr, None

@@ -18,6 +18,7 @@ from pymavlink.dialects.v20 import common as mavlink
 
 from companion.law.control import SafetyLimits
 from companion.law.file import LoadedLaw, load_law
+from companion.link.autopilot import ARDUPILOT, PX4, with_home_item
 from companion.link.mission_transfer import is_wpl_home_row
 from mission.errors import UserError
 from mission.items import GLOBAL_FRAMES, item_from_wire, takeoff_after_a_position
@@ -226,15 +227,27 @@ def mission_for_home(inputs: Inputs, home: Home, *, max_home_distance_m: float) 
     return mission
 
 
-def mission_from_vehicle(raw_items: list, home: Home, *, max_home_distance_m: float) -> MissionPlan:
+def mission_with_home_item(mission: MissionPlan, home: Home) -> MissionPlan:
+    """The mission as ArduPilot holds it: its home at item 0, the survey from item 1."""
+    return replace(
+        mission,
+        items=with_home_item(list(mission.items), home),
+        first_item=1,
+        description={**mission.description, "home_item": True},
+    )
+
+
+def mission_from_vehicle(
+    raw_items: list, home: Home, *, max_home_distance_m: float, autopilot: str | None = PX4
+) -> MissionPlan:
     """The mission downloaded from the vehicle (the ground station owns it), checked to be for this place
-    and to be one PX4 flies (its take-off first). A QGC WPL home row uploaded as item 0 is recognised: the
-    flight starts after it."""
+    and, on PX4, to be one it flies (its take-off first). Item 0 is skipped where it is home: always on
+    ArduPilot, and on PX4 where it is a QGC WPL home row uploaded as an item."""
     items = [item_from_wire(raw) for raw in raw_items]
-    first_item = 1 if is_wpl_home_row(items) else 0
+    first_item = 1 if autopilot == ARDUPILOT or is_wpl_home_row(items) else 0
     check_mission_is_here(items[first_item:], home, max_home_distance_m)
-    takeoff = takeoff_after_a_position(item.command for item in items)
-    if takeoff is not None:  # PX4's rule (the companion flies PX4-like autopilots; ArduPilot: issue #25)
+    takeoff = takeoff_after_a_position(item.command for item in items) if autopilot != ARDUPILOT else None
+    if takeoff is not None:  # PX4's rule; ArduPilot's take-off follows its home item
         before = (
             "a QGC WPL home row at item 0, as MAVProxy's `wp load` uploads it" if first_item else "a waypoint"
         )
@@ -251,7 +264,7 @@ def mission_from_vehicle(raw_items: list, home: Home, *, max_home_distance_m: fl
             "from_vehicle": True,
             "items": len(items),
             "first_item": first_item,
-            "wpl_home_row": first_item == 1,
+            "wpl_home_row": first_item == 1 and autopilot != ARDUPILOT,
         },
     )
 

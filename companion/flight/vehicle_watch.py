@@ -62,9 +62,9 @@ class VehicleWatch:
             self.commander.observe_link_restored()
         self._was_connected = state.connected
         await self._watchdog()
-        note = self.commander.observe_mode(state.mode)
+        note = self.commander.observe_mode(state.mode, state.autopilot_mode)
         if note:
-            self.events("mode", note, mode=state.mode)
+            self.events("mode", note, mode=state.mode_name)
             if state.mode == MISSION_MODE and not self.commander.mission_finished:
                 if not self.mission_started:
                     self.mission_started = True

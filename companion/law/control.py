@@ -230,27 +230,25 @@ class SpeedCommander:
         self.halted = reason
         return True
 
-    def observe_mode(self, mode: str) -> str | None:
-        """A new flight mode: returns what it means for adaptation (for the log), or None if no change."""
+    def observe_mode(self, mode: str, name: str | None = None) -> str | None:
+        """A new flight mode (MAVSDK's, and `name`, the autopilot's own where it differs: ArduPilot's AUTO):
+        returns what it means for adaptation (for the log, in the autopilot's words), or None if no change."""
         previous, self.mode = self.mode, mode
+        shown = name or ("AUTO.MISSION" if mode == MISSION_MODE else mode)
         if mode == previous:
             return None
         # Any mode change resets the autopilot's cruise speed: what it acked before no longer holds.
         self.acked_speed = None
         if self.mission_finished:
-            return f"mode {mode} after the mission's end"
+            return f"mode {shown} after the mission's end"
         if mode == MISSION_MODE:
             first, self.entered_mission = not self.entered_mission, True
-            return (
-                "AUTO.MISSION: adapting the speed"
-                if first
-                else f"AUTO.MISSION again (from {previous}): re-sending the speed"
-            )
+            return f"{shown}: adapting the speed" if first else f"{shown} again: re-sending the speed"
         if previous == MISSION_MODE:
             if mode in RETURN_MODES:
-                return f"mode {mode}: adaptation stopped"
-            return f"mode {mode}: pilot took over or mission paused; adaptation paused"
-        return f"mode {mode}"
+                return f"mode {shown}: adaptation stopped"
+            return f"mode {shown}: pilot took over or mission paused; adaptation paused"
+        return f"mode {shown}"
 
     def observe_mission_finished(self) -> str | None:
         if self.mission_finished:

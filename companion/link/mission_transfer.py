@@ -73,17 +73,42 @@ def _same_param(a: float, b: float) -> bool:
     return abs(a - b) <= 1e-3 * max(1.0, abs(a))
 
 
-def mission_differences(sent: list, got: list) -> list[str]:
-    """What differs between the uploaded and the downloaded raw items (empty: they match)."""
+# ArduPilot stores a frame in its float spelling, whatever was sent: the _INT one means the same
+FLOAT_SPELLING = {
+    mavlink.MAV_FRAME_GLOBAL_INT: mavlink.MAV_FRAME_GLOBAL,
+    mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT: mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT,
+    mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT_INT: mavlink.MAV_FRAME_GLOBAL_TERRAIN_ALT,
+}
+
+
+def _same_frame(a, b, *, ardupilot: bool) -> bool:
+    if not ardupilot:
+        return int(a.frame) == int(b.frame)
+    if int(a.x) == 0 and int(a.y) == 0:  # a command without a place (RTL, DO_CHANGE_SPEED): MAV_FRAME_MISSION
+        return True
+    return FLOAT_SPELLING.get(int(a.frame), int(a.frame)) == FLOAT_SPELLING.get(int(b.frame), int(b.frame))
+
+
+def mission_differences(sent: list, got: list, *, ardupilot: bool = False) -> list[str]:
+    """What differs between the uploaded and the downloaded raw items (empty: they match). On ArduPilot,
+    what it stores its own way means the same: item 0 (it writes its home there), a frame in its float
+    spelling or none for a command without a place, and NaN ("unchanged") as 0."""
     if len(sent) != len(got):
         return [f"{len(sent)} items uploaded, {len(got)} downloaded"]
     problems = []
     for a, b in zip(sent, got, strict=True):
-        for name in ("frame", "command", "x", "y"):
+        if ardupilot and int(a.seq) == 0:
+            continue
+        if not _same_frame(a, b, ardupilot=ardupilot):
+            problems.append(f"item {a.seq}: frame {a.frame} != {b.frame}")
+        for name in ("command", "x", "y"):
             if int(getattr(a, name)) != int(getattr(b, name)):
                 problems.append(f"item {a.seq}: {name} {getattr(a, name)} != {getattr(b, name)}")
         for name in ("param1", "param2", "param3", "param4", "z"):
-            if not _same_param(float(getattr(a, name)), float(getattr(b, name))):
+            value, stored = float(getattr(a, name)), float(getattr(b, name))
+            if ardupilot and math.isnan(value) and stored == 0.0:
+                continue
+            if not _same_param(value, stored):
                 problems.append(f"item {a.seq}: {name} {getattr(a, name)} != {getattr(b, name)}")
     return problems
 
@@ -104,6 +129,7 @@ async def upload_and_verify(
     *,
     attempts: int = 4,
     on_event: Callable[[str, str], None] | None = None,
+    ardupilot: bool = False,
 ) -> None:
     """Upload, download, compare: the vehicle flies exactly the mission we planned or we do not fly.
     A lossy link may fail a transfer: try again, a few times. The link's CommandFailed comes through
@@ -112,7 +138,7 @@ async def upload_and_verify(
     for attempt in range(1, attempts + 1):
         try:
             await link.upload_mission(raw_items)
-            problems = mission_differences(raw_items, await link.download_mission())
+            problems = mission_differences(raw_items, await link.download_mission(), ardupilot=ardupilot)
         except CommandFailed as exc:
             if attempt == attempts:
                 raise

@@ -21,6 +21,9 @@ import time
 from collections.abc import AsyncIterator, Callable
 from dataclasses import dataclass
 
+from pymavlink.dialects.v20 import common as mavlink
+
+from companion.link.autopilot import ARDUPILOT, ARDUPILOT_STREAMS, GUIDED
 from companion.link.geotag import Geotag, PositionHistory, VehicleClock, parse_global_position_int
 from companion.link.mavsdk_native import CommandFailed, NativeCalls, route_mavsdk_logs, settle
 from companion.link.vehicle_state import CLOCK_RESTART_S, VehicleState
@@ -89,6 +92,7 @@ class VehicleLink:
         self._system = None
         self._plugins: dict = {}
         self._tasks: list[asyncio.Task] = []
+        self._target: tuple[int, int] | None = None  # the autopilot's system and component id
 
     async def __aenter__(self) -> VehicleLink:
         await self.connect()
@@ -143,7 +147,7 @@ class VehicleLink:
         self._watch(self._watch_direct("MISSION_ITEM_REACHED", self.state.on_item_reached), "item-reached")
         self._watch(self._watch_direct("MISSION_CURRENT", self.state.on_mission_current), "mission-current")
         self._watch(self._watch_direct("GPS_RAW_INT", self.state.on_gps_raw), "gps-raw")
-        self._watch(self._watch_direct("HEARTBEAT", self.state.on_heartbeat), "heartbeat")
+        self._watch(self._watch_heartbeats(), "heartbeat")
         self._watch(self._watch_direct("BATTERY_STATUS", self.state.on_battery_status), "battery")
         for name, subscription, handler in (
             ("flight-mode", "flight_mode", self.state.on_mode),
@@ -170,7 +174,23 @@ class VehicleLink:
             ),
             "progress",
         )
+        if not await self.wait_until(lambda s: s.autopilot is not None, self.config.connect_timeout_s):
+            await self.close()
+            raise UnreachableError(
+                f"no autopilot heartbeat on {url} within {self.config.connect_timeout_s:.0f} s"
+            )
+        if self.state.autopilot == ARDUPILOT:
+            await self._request_ardupilot_streams()
         await self._request_rates()
+
+    async def _request_ardupilot_streams(self) -> None:
+        """ArduPilot sends a link nothing but heartbeats until asked: SET_MESSAGE_INTERVAL for what the flight
+        reads (companion.link.autopilot.ARDUPILOT_STREAMS), on this link only."""
+        for message_id, rate_hz in ARDUPILOT_STREAMS:
+            try:
+                await self.command_long(mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, message_id, 1e6 / rate_hz)
+            except CommandFailed as exc:
+                log.warning("ArduPilot refused the stream of message %d: %s", message_id, exc)
 
     async def _first_autopilot(self, timeout_s: float):
         """The first autopilot heard within timeout_s, or None; the wait ends if this task is cancelled."""
@@ -257,6 +277,20 @@ class VehicleLink:
         finally:
             await stream.aclose()
 
+    async def _watch_heartbeats(self) -> None:
+        stream = self._direct_stream("HEARTBEAT")
+        try:
+            async for message in stream:
+                try:
+                    fields = json.loads(message.fields_json)
+                except ValueError:
+                    continue
+                if self.state.on_heartbeat(fields) and self._target is None:
+                    self._target = (message.system_id, message.component_id)
+                self.state.touch()
+        finally:
+            await stream.aclose()
+
     async def _watch_direct(self, name: str, handler) -> None:
         stream = self._direct_stream(name)
         try:
@@ -338,6 +372,41 @@ class VehicleLink:
             self._plugins["action"], name, *args, timeout_s=self.config.command_timeout_s
         )
 
+    async def command_long(self, command: int, *params: float) -> None:
+        """A COMMAND_LONG to the autopilot (MavlinkDirect: MAVSDK retransmits it), its final ack awaited; a
+        CommandFailed unless MAV_RESULT_ACCEPTED."""
+        from mavsdk.plugins.mavlink_direct import MavlinkMessage
+
+        name = mavlink.enums["MAV_CMD"][command].name
+        if self._target is None:
+            raise CommandFailed(f"{name}", "no autopilot heard yet")
+        values = [float(p) for p in params] + [0.0] * (7 - len(params))
+        fields = {
+            "target_system": self._target[0],
+            "target_component": self._target[1],
+            "command": int(command),
+            "confirmation": 0,
+            **{f"param{i + 1}": value for i, value in enumerate(values)},
+        }
+        message = MavlinkMessage(
+            message_name="COMMAND_LONG",
+            target_system_id=self._target[0],
+            target_component_id=self._target[1],
+            fields_json=json.dumps(fields),
+        )
+        try:
+            ack = await self._native.blocking(
+                self._plugins["direct"].send_command, message, timeout_s=self.config.command_timeout_s + 1.0
+            )
+        except TimeoutError:
+            raise CommandFailed(name, f"no answer within {self.config.command_timeout_s:.0f} s") from None
+        except Exception as exc:  # noqa: BLE001 - MavlinkDirectError: no final ack
+            raise CommandFailed(name, str(getattr(exc, "_result", exc))) from None
+        result = int(json.loads(ack.fields_json).get("result", -1))
+        if result != mavlink.MAV_RESULT_ACCEPTED:
+            entry = mavlink.enums["MAV_RESULT"].get(result)
+            raise CommandFailed(name, entry.name if entry is not None else str(result))
+
     async def set_speed(self, speed_mps: float) -> float:
         """DO_CHANGE_SPEED (ground speed); returns seconds until the autopilot's ack."""
         started = time.monotonic()
@@ -349,6 +418,17 @@ class VehicleLink:
 
     async def takeoff(self) -> None:
         await self._action("takeoff")
+
+    async def arm_into_mission(self) -> None:
+        """ArduPilot's take-off into a mission: arm in GUIDED, then MAV_CMD_MISSION_START, which switches to
+        AUTO and flies the mission's NAV_TAKEOFF (item 1)."""
+        await self.command_long(
+            mavlink.MAV_CMD_DO_SET_MODE, mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, GUIDED
+        )
+        await self.arm()
+        await self.command_long(mavlink.MAV_CMD_MISSION_START, 0, 0)
+        self.state.mode = "MISSION"
+        self.state.touch()
 
     async def set_takeoff_altitude(self, altitude_m: float) -> None:
         await self._action("set_takeoff_altitude", float(altitude_m))

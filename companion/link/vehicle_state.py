@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 
 from pymavlink.dialects.v20 import common as mavlink
 
+from companion.link.autopilot import ARDUPILOT, ardupilot_mode_name, autopilot_of
+
 
 def gnss_accuracy_m(gps_raw_int: dict) -> float | None:
     """The horizontal accuracy a GPS_RAW_INT states, in metres: its h_acc (mm) with a 3D fix or better. None
@@ -41,7 +43,11 @@ def reported_clock(current: float | None, reported: float) -> float | None:
 @dataclass
 class VehicleState:
     connected: bool = False
-    mode: str = "UNKNOWN"
+    autopilot: str | None = None  # PX4 or ArduPilot (companion.link.autopilot), from its HEARTBEAT
+    mode: str = (
+        "UNKNOWN"  # MAVSDK's flight mode (MISSION, HOLD, RETURN_TO_LAUNCH, ...): what the flight reads
+    )
+    autopilot_mode: str | None = None  # the autopilot's own name for it where it differs (ArduPilot's AUTO)
     armed: bool = False
     in_air: bool = False
     mission_current: int = 0
@@ -108,11 +114,22 @@ class VehicleState:
             # a fresh upload or a reboot
             self.last_reached = -1
 
-    def on_heartbeat(self, fields: dict) -> None:
-        # Only the autopilot's heartbeat says its state: not a ground station's, a camera's or a gimbal's.
-        if int(fields.get("autopilot", mavlink.MAV_AUTOPILOT_INVALID)) == mavlink.MAV_AUTOPILOT_INVALID:
-            return
+    @property
+    def mode_name(self) -> str:
+        """The flight mode as the autopilot calls it: ArduPilot's AUTO, LOITER, RTL; PX4's as MAVSDK names it."""
+        return self.autopilot_mode or self.mode
+
+    def on_heartbeat(self, fields: dict) -> bool:
+        """True when it is the autopilot's: only its heartbeat says its state, not a ground station's, a
+        camera's or a gimbal's."""
+        autopilot = autopilot_of(fields)
+        if autopilot is None:
+            return False
+        self.autopilot = autopilot
         self.system_status = int(fields.get("system_status", self.system_status))
+        if autopilot == ARDUPILOT:
+            self.autopilot_mode = ardupilot_mode_name(fields)
+        return True
 
     def on_system_time(self, fields: dict) -> None:
         self.on_clock(int(fields["time_boot_ms"]) / 1000.0)

@@ -1,4 +1,5 @@
-"""`overfomo sitl`: a simulated PX4 multicopter on MAVLink, with a camera emulated from a field's orthomosaic."""
+"""`overfomo sitl`: a simulated multicopter on MAVLink (the built-in PX4-like one, PX4 SITL or ArduCopter
+SITL), with a camera emulated from a field's orthomosaic."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import sys
 from mission.errors import UserError
 from overfomo.commands._args import EXAMPLE_LAT_LON, positive_number, split_numbers
 from sitl_bridge.autopilots import AUTOPILOTS
-from sitl_bridge.autopilots.px4 import DEFAULT_BATTERY_MINUTES, DEFAULT_READY_TIMEOUT_S
+from sitl_bridge.autopilots.px4 import DEFAULT_BATTERY_MINUTES
 
 DEFAULT_MAVLINK = "udpout://127.0.0.1:14540"
 DEFAULT_CAMERA = "tcp://127.0.0.1:5600"
@@ -72,8 +73,10 @@ def register(subparsers) -> None:
         "--autopilot",
         choices=AUTOPILOTS,
         default="builtin",
-        help="the vehicle: 'builtin' (this bridge's PX4-like multicopter, the default) or 'px4-sih' (real PX4 "
-        "SITL with its SIH simulator, from --px4-sitl; the camera rides on PX4's simulated true pose)",
+        help="the vehicle: 'builtin' (this bridge's PX4-like multicopter, the default), 'px4-sih' (real PX4 "
+        "SITL with its SIH simulator, from --px4-sitl) or 'ardupilot-sitl' (real ArduCopter SITL with its "
+        "built-in physics, from --ardupilot-sitl); on a real autopilot the camera rides on its simulated "
+        "true pose",
     )
     parser.add_argument(
         "--px4-sitl",
@@ -82,28 +85,40 @@ def register(subparsers) -> None:
         "build/px4_sitl_default after `make px4_sitl_default`; default $OVERFOMO_PX4_SITL)",
     )
     parser.add_argument(
+        "--ardupilot-sitl",
+        metavar="DIR",
+        help="with --autopilot ardupilot-sitl: a folder holding arducopter and copter.parm (ArduPilot's "
+        "build/sitl/bin after `./waf configure --board sitl && ./waf copter`, with "
+        "Tools/autotest/default_params/copter.parm; default $OVERFOMO_ARDUPILOT_SITL)",
+    )
+    parser.add_argument(
         "--instance",
         type=int,
         default=0,
         metavar="N",
-        help="with px4-sih: PX4's instance (-i N), which moves its ports by N (the API link to 14540 + N)",
+        help="with a real autopilot: its instance, which moves its ports (PX4 -i N: the API link to 14540 + N; "
+        "ArduCopter -I N: its TCP ports to 5760 + 10 N, routed to 14540 + N)",
     )
     parser.add_argument(
         "--battery-minutes",
         metavar="M",
         help="how long the simulated battery lasts: the built-in vehicle's in hover (BAT1_CAPACITY, unless "
-        f"--param sets it), PX4's armed (SIM_BAT_DRAIN); default {DEFAULT_BATTERY_MINUTES:g}, a survey "
-        "multicopter's",
+        "--param sets it), PX4's armed (SIM_BAT_DRAIN), ArduCopter's in hover (BATT_CAPACITY); default "
+        f"{DEFAULT_BATTERY_MINUTES:g}, a survey multicopter's",
     )
     parser.add_argument(
         "--ready-timeout",
         metavar="SECONDS",
-        help=f"with px4-sih: how long PX4 may take to be ready for take-off (default {DEFAULT_READY_TIMEOUT_S:g})",
+        help="with a real autopilot: how long it may take to be ready for take-off, in seconds (default: "
+        "PX4 60, ArduCopter 120)",
     )
     parser.add_argument(
+        "--autopilot-workdir",
         "--px4-workdir",
+        dest="autopilot_workdir",
         metavar="DIR",
-        help="with px4-sih: PX4's own folder for its parameters, logs and dataman (default: a new temporary one)",
+        help="with a real autopilot: its own folder for its parameters and logs, empty or new (default: a new "
+        "temporary one)",
     )
     parser.add_argument(
         "--home",
@@ -169,7 +184,8 @@ def register(subparsers) -> None:
         action="append",
         default=[],
         metavar="NAME=VALUE",
-        help="set a PX4 parameter at boot (repeatable), e.g. MPC_XY_VEL_MAX=8",
+        help="set an autopilot parameter at boot (repeatable), e.g. MPC_XY_VEL_MAX=8 (PX4, the built-in "
+        "vehicle) or WPNAV_SPEED=600 (ArduCopter)",
     )
     parser.add_argument(
         "--signing-key",
@@ -206,26 +222,28 @@ def register(subparsers) -> None:
     parser.set_defaults(handler=run)
 
 
-# The built-in vehicle's flags that PX4 SITL has no use for, with why: (dest, default, reason).
-NOT_FOR_PX4 = (
-    ("mavlink", DEFAULT_MAVLINK, "PX4's API link sends to udp 14540 + --instance"),
-    ("lockstep", False, "PX4's clock does not wait for the camera; --speedup sets its speed factor"),
-    ("wind", None, "SIH's wind is PX4's own (its SIH_* parameters: --param)"),
-    ("gps_noise", "0", "SIH's sensor noise is PX4's own"),
-    ("fault", [], "PX4 has its own failure injection (SYS_FAILURE_EN, `failure` command)"),
-    ("px4", "main", "this is PX4 itself"),
-    ("seed", 0, "SIH is deterministic"),
+# The built-in vehicle's flags that a real autopilot has no use for, with why: (dest, default, reason).
+NOT_FOR_REAL = (
+    ("mavlink", DEFAULT_MAVLINK, "a real autopilot's link sends to udp 14540 + --instance"),
+    ("lockstep", False, "a real autopilot's clock does not wait for the camera; --speedup sets its speed"),
+    ("wind", None, "the autopilot simulates its own wind (PX4's SIH_*, ArduCopter's SIM_WIND_*: --param)"),
+    ("gps_noise", "0", "the autopilot simulates its own sensor noise"),
+    ("fault", [], "the autopilot has its own failure injection (PX4's SYS_FAILURE_EN, ArduPilot's SIM_*)"),
+    ("px4", "main", "this is the real autopilot itself"),
 )
+REAL_ONLY = ("px4_sitl", "ardupilot_sitl", "autopilot_workdir", "ready_timeout")
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.autopilot == "px4-sih":
-        return run_px4_sih(args)
-    for flag in ("px4_sitl", "px4_workdir", "ready_timeout"):
+    if args.autopilot != "builtin":
+        return run_real(args)
+    for flag in REAL_ONLY:
         if getattr(args, flag) is not None:
-            raise UserError(f"--{flag.replace('_', '-')} is for --autopilot px4-sih")
+            raise UserError(
+                f"--{flag.replace('_', '-')} is for a real autopilot (--autopilot px4-sih or ardupilot-sitl)"
+            )
     if args.instance != 0:
-        raise UserError("--instance is for --autopilot px4-sih")
+        raise UserError("--instance is for a real autopilot (--autopilot px4-sih or ardupilot-sitl)")
     return run_builtin(args)
 
 
@@ -249,21 +267,60 @@ def battery_minutes(args: argparse.Namespace) -> float:
     )
 
 
-def run_px4_sih(args: argparse.Namespace) -> int:
+def autopilot_config(args: argparse.Namespace, home: tuple[float, float, float], workdir):
+    """The real autopilot's configuration from the command line: PX4 SITL's or ArduCopter SITL's."""
+    common = {
+        "workdir": workdir,
+        "home": home,
+        "instance": args.instance,
+        "battery_minutes": battery_minutes(args),
+        "params": dict(parse_param(p) for p in args.param),
+    }
+    if args.ready_timeout:
+        common["ready_timeout_s"] = positive_number(args.ready_timeout, "--ready-timeout")
+    speedup = positive_number(args.speedup, "--speedup") if args.speedup else 1.0
+    if args.autopilot == "ardupilot-sitl":
+        from sitl_bridge.autopilots.ardupilot import ArduCopterConfig, check_sitl_dir
+
+        if args.px4_sitl is not None:
+            raise UserError("--px4-sitl is for --autopilot px4-sih; ArduCopter's folder is --ardupilot-sitl")
+        if args.signing_key:
+            raise UserError(
+                "--signing-key: overfomo sitl does not set up signing on ArduCopter; set it up as ArduPilot "
+                "users do (MAVProxy's `signing setup`), or fly it unsigned"
+            )
+        sitl_dir = check_sitl_dir(args.ardupilot_sitl or os.environ.get("OVERFOMO_ARDUPILOT_SITL"))
+        return ArduCopterConfig(sitl_dir=sitl_dir, speedup=speedup, **common)
+    from mission.signing_key import load_signing_key
+    from sitl_bridge.autopilots.px4 import Px4SihConfig, check_sitl_dir
+
+    if args.ardupilot_sitl is not None:
+        raise UserError("--ardupilot-sitl is for --autopilot ardupilot-sitl; PX4's folder is --px4-sitl")
+    sitl_dir = check_sitl_dir(args.px4_sitl or os.environ.get("OVERFOMO_PX4_SITL"))
+    return Px4SihConfig(
+        sitl_dir=sitl_dir,
+        speed_factor=speedup,
+        signing_key=load_signing_key(args.signing_key) if args.signing_key else None,
+        **common,
+    )
+
+
+def run_real(args: argparse.Namespace) -> int:
     import tempfile
     from pathlib import Path
 
     from mission.frame_stream import parse_tcp_url
-    from mission.signing_key import load_signing_key
-    from sitl_bridge.autopilots.px4 import Px4SihConfig, check_sitl_dir
-    from sitl_bridge.autopilots.run import Px4SihRun, RealSitlConfig
+    from sitl_bridge.autopilots.run import RealSitlConfig, RealSitlRun
 
-    for dest, default, why in NOT_FOR_PX4:
+    for dest, default, why in NOT_FOR_REAL:
         if getattr(args, dest) != default:
-            raise UserError(f"--{dest.replace('_', '-')} does not apply to --autopilot px4-sih: {why}")
+            raise UserError(
+                f"--{dest.replace('_', '-')} does not apply to --autopilot {args.autopilot}: {why}"
+            )
     if args.gcs not in (None, "udpout://127.0.0.1:14550"):
-        raise UserError("--gcs: PX4 SITL's ground-station link always sends to udpout://127.0.0.1:14550")
-    sitl_dir = check_sitl_dir(args.px4_sitl or os.environ.get("OVERFOMO_PX4_SITL"))
+        raise UserError(
+            "--gcs: a real autopilot's ground-station link always sends to udpout://127.0.0.1:14550"
+        )
     home = parse_home(args.home) if args.home else None
     if home is None:
         from mission.field import load_field_dir
@@ -274,25 +331,16 @@ def run_px4_sih(args: argparse.Namespace) -> int:
         parse_tcp_url(args.camera)
     except ValueError as exc:
         raise UserError(str(exc)) from None
-    workdir = Path(args.px4_workdir) if args.px4_workdir else Path(tempfile.mkdtemp(prefix="overfomo-px4-"))
-    if args.px4_workdir and workdir.exists() and any(workdir.iterdir()):
-        raise UserError(f"--px4-workdir {workdir} is not empty: PX4 would boot with what it holds")
-    px4 = Px4SihConfig(
-        sitl_dir=sitl_dir,
-        workdir=workdir,
-        home=(home[0], home[1], home[2] if home[2] is not None else 100.0),
-        instance=args.instance,
-        speed_factor=positive_number(args.speedup, "--speedup") if args.speedup else 1.0,
-        battery_minutes=battery_minutes(args),
-        params=dict(parse_param(p) for p in args.param),
-        ready_timeout_s=positive_number(args.ready_timeout, "--ready-timeout")
-        if args.ready_timeout
-        else DEFAULT_READY_TIMEOUT_S,
-        signing_key=load_signing_key(args.signing_key) if args.signing_key else None,
-    )
+    given = args.autopilot_workdir
+    if given and Path(given).exists() and any(Path(given).iterdir()):
+        raise UserError(
+            f"--autopilot-workdir {given} is not empty: the autopilot would boot with what it holds"
+        )
+    workdir = Path(given) if given else Path(tempfile.mkdtemp(prefix=f"overfomo-{args.autopilot}-"))
+    autopilot = autopilot_config(args, (home[0], home[1], home[2] if home[2] is not None else 100.0), workdir)
     config = RealSitlConfig(
         field_dir=Path(args.field),
-        px4=px4,
+        autopilot=autopilot,
         camera_url=args.camera,
         camera=camera,
         exposure_s=positive_number(args.exposure, "--exposure") if args.exposure else None,
@@ -301,7 +349,7 @@ def run_px4_sih(args: argparse.Namespace) -> int:
         exit_on_landed=args.exit_on_landed,
         max_sim_time_s=positive_number(args.max_sim_time, "--max-sim-time") if args.max_sim_time else None,
     )
-    run = Px4SihRun(config, on_ready=lambda line: print(line, file=sys.stderr, flush=True))
+    run = RealSitlRun(config, on_ready=lambda line: print(line, file=sys.stderr, flush=True))
     code = run.run()
     if code != 0:
         print(f"overfomo sitl: {run.reason}", file=sys.stderr)

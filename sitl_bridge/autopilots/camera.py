@@ -1,12 +1,14 @@
-"""The camera on a real autopilot's simulated vehicle: its true pose in (HIL_STATE_QUATERNION, the
-simulator's ground truth, not the estimator's), one frame out at each frame instant of its simulated time.
+"""The camera on a real autopilot's simulated vehicle: its true pose in (the simulator's ground truth, not
+the estimator's), one frame out at each frame instant of its simulated time.
 
-The pose of an instant is interpolated between the two truth samples around it (25 Hz of simulated time
-from PX4's SIH). PX4 sends HIL_STATE_QUATERNION with time_usec 0, so a sample's time is that of the
-HIL_ACTUATOR_CONTROLS before it on the same link (200 Hz, PX4's boot clock): a sample may be up to 5 ms older
-than its stamp, 3 cm at 6 m/s. Frames go out on
-the same stream, with the same header, as the built-in vehicle's; nothing waits for their acks (PX4's
-clock does not wait for a MAVLink client).
+The pose of an instant is interpolated between the two truth samples around it (25 Hz of simulated time).
+- PX4's SIH sends HIL_STATE_QUATERNION with time_usec 0, so a sample's time is that of the
+  HIL_ACTUATOR_CONTROLS before it on the same link (200 Hz, PX4's boot clock): a sample may be up to 5 ms
+  older than its stamp, 3 cm at 6 m/s.
+- ArduCopter SITL sends SIM_STATE (its physics' state, no time stamp) right after the SYSTEM_TIME it asked
+  for at the same rate, in the same loop (ArduPilot's message-interval buckets): one 400 Hz loop at most.
+Frames go out on the same stream, with the same header, as the built-in vehicle's; nothing waits for their
+acks (neither autopilot's clock waits for a MAVLink client).
 """
 
 from __future__ import annotations
@@ -70,6 +72,22 @@ def truth_sample(msg, t: float, home_amsl: float) -> TruthSample:
     )
 
 
+def sim_state_sample(msg, t: float, home_amsl: float) -> TruthSample:
+    """ArduPilot's SIM_STATE taken at vehicle time t as a TruthSample (its lat_int / lon_int, degE7)."""
+    return TruthSample(
+        t=t,
+        lat=msg.lat_int / 1e7,
+        lon=msg.lon_int / 1e7,
+        alt=msg.alt - home_amsl,
+        roll=msg.roll,
+        pitch=msg.pitch,
+        yaw=msg.yaw,
+        vn=msg.vn,
+        ve=msg.ve,
+        vd=msg.vd,
+    )
+
+
 def interpolate(a: TruthSample, b: TruthSample, t: float) -> TruthSample:
     """The sample at time t between a and b (linear; angles the short way round)."""
     if b.t <= a.t:
@@ -115,6 +133,7 @@ class TruePoseCamera(asyncio.DatagramProtocol):
         self.emulator, self.server, self.camera = emulator, server, camera
         self.home_amsl, self.blur, self.encoding, self.source = home_amsl, blur, encoding, source
         self.parser = mavlink.MAVLink(None)
+        self.parser.robust_parsing = True  # a dialect message it does not know is skipped, not fatal
         self.latest: TruthSample | None = None
         self.armed: bool | None = None  # from the autopilot's HEARTBEAT on the same link
         self.frames_taken = 0
@@ -122,23 +141,35 @@ class TruePoseCamera(asyncio.DatagramProtocol):
         self._clock_s: float | None = None
         self._rendering = False
 
-    def datagram_received(self, data: bytes, addr) -> None:
+    def datagram_received(self, data: bytes, addr) -> None:  # PX4's truth stream (UDP)
+        self.received(data)
+
+    def received(self, data: bytes) -> None:
+        """Bytes of the truth link, as they come."""
         try:
             messages = self.parser.parse_buffer(data) or []
         except mavlink.MAVError as exc:
             log.debug("truth stream: %s", exc)
             return
         for msg in messages:
-            kind = msg.get_type()
-            if kind == "HIL_ACTUATOR_CONTROLS":  # 200 Hz, stamped with PX4's boot clock
-                self._clock_s = msg.time_usec / 1e6
-            elif kind == "HEARTBEAT" and msg.autopilot != mavlink.MAV_AUTOPILOT_INVALID:
-                self.armed = bool(msg.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
-            elif kind == "HIL_STATE_QUATERNION":
-                # PX4 leaves its time_usec 0: the sample is as of the latest actuator stamp (5 ms at most)
-                t = msg.time_usec / 1e6 if msg.time_usec else self._clock_s
-                if t is not None:
-                    self._on_sample(truth_sample(msg, t, self.home_amsl))
+            if msg.get_type() != "BAD_DATA":
+                self.on_message(msg)
+
+    def on_message(self, msg) -> None:
+        kind = msg.get_type()
+        if kind == "HIL_ACTUATOR_CONTROLS":  # PX4: 200 Hz, stamped with its boot clock
+            self._clock_s = msg.time_usec / 1e6
+        elif kind == "SYSTEM_TIME":  # ArduPilot: just before each SIM_STATE
+            self._clock_s = msg.time_boot_ms / 1e3
+        elif kind == "HEARTBEAT" and msg.autopilot != mavlink.MAV_AUTOPILOT_INVALID:
+            self.armed = bool(msg.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
+        elif kind == "HIL_STATE_QUATERNION":
+            # PX4 leaves its time_usec 0: the sample is as of the latest actuator stamp (5 ms at most)
+            t = msg.time_usec / 1e6 if msg.time_usec else self._clock_s
+            if t is not None:
+                self._on_sample(truth_sample(msg, t, self.home_amsl))
+        elif kind == "SIM_STATE" and self._clock_s is not None:
+            self._on_sample(sim_state_sample(msg, self._clock_s, self.home_amsl))
 
     def _on_sample(self, sample: TruthSample) -> None:
         previous, self.latest = self.latest, sample

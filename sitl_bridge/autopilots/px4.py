@@ -174,3 +174,37 @@ def start_px4(config: Px4SihConfig, *, tcp_ports: tuple[int, ...] = ()) -> SitlP
         process.stop()
         raise
     return process
+
+
+class Px4Sih:
+    """PX4 SITL with SIH for `overfomo sitl` (sitl_bridge.autopilots.run.RealAutopilot): the camera listens on
+    SIH's display link."""
+
+    source = "px4-sih"
+
+    def __init__(self, config: Px4SihConfig):
+        self.config = config
+        self.home_amsl = config.home[2]
+
+    def start(self, tcp_ports: tuple[int, ...]) -> SitlProcess:
+        return start_px4(self.config, tcp_ports=tcp_ports)
+
+    async def connect(self, camera, process: SitlProcess):
+        import asyncio
+
+        transport, _ = await asyncio.get_running_loop().create_datagram_endpoint(
+            lambda: camera, local_addr=("127.0.0.1", self.config.ports.truth_remote)
+        )
+
+        async def close() -> None:
+            transport.close()
+
+        return close
+
+    def ready_line(self, camera_url: str) -> str:
+        ports = self.config.ports
+        return (
+            f"sitl ready: mavlink -> udpout://127.0.0.1:{ports.api_remote}, "
+            f"udpout://127.0.0.1:{ports.gcs_remote}, camera on {camera_url} (PX4 SITL, SIH, instance "
+            f"{self.config.instance}; log {self.config.workdir / 'px4.log'})"
+        )

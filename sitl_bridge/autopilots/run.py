@@ -1,5 +1,10 @@
-"""`overfomo sitl --autopilot px4-sih`: PX4 SITL as the vehicle, the camera at its true pose, until stopped
-(Ctrl-C, SIGTERM), landed (`exit_on_landed`) or out of simulated time. PX4 never outlives it."""
+"""`overfomo sitl --autopilot px4-sih | ardupilot-sitl`: a real autopilot's SITL as the vehicle, the camera
+at its true pose, until stopped (Ctrl-C, SIGTERM), landed (`exit_on_landed`) or out of simulated time. The
+autopilot never outlives it.
+
+What differs between the autopilots is a `RealAutopilot`: how it starts, how its truth reaches the camera
+(PX4's display link, ArduPilot's SIM_STATE with its MAVLink routed to UDP), what the ready line says.
+"""
 
 from __future__ import annotations
 
@@ -7,26 +12,53 @@ import asyncio
 import contextlib
 import signal
 import threading
-from collections.abc import Callable
+from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 
 from mission.camera import CameraModel
 from mission.errors import UserError
+from sitl_bridge.autopilots.ardupilot import ArduCopterConfig
 from sitl_bridge.autopilots.camera import AIRBORNE_ALT_M, TruePoseCamera
 from sitl_bridge.autopilots.process import SitlProcess
-from sitl_bridge.autopilots.px4 import Px4SihConfig, start_px4
+from sitl_bridge.autopilots.px4 import Px4SihConfig
 from sitl_bridge.camera.emulator import CameraEmulator
 from sitl_bridge.camera.stream import CameraStreamServer
 
-POLL_S = 0.2  # how often the run looks at PX4's process and the vehicle
-LINGER_S = 2.0  # after the disarm, before PX4 stops: its clients hear the disarm first
+POLL_S = 0.2  # how often the run looks at the autopilot's process and the vehicle
+LINGER_S = 2.0  # after the disarm, before the autopilot stops: its clients hear the disarm first
+
+
+class RealAutopilot(Protocol):
+    """One autopilot's SITL as the run needs it (sitl_bridge.autopilots.px4.Px4Sih,
+    sitl_bridge.autopilots.ardupilot_run.ArduCopterSitl)."""
+
+    source: str  # the frame header's source
+    home_amsl: float
+
+    def start(self, tcp_ports: tuple[int, ...]) -> SitlProcess: ...
+
+    async def connect(self, camera: TruePoseCamera, process: SitlProcess) -> Callable[[], Awaitable[None]]:
+        """Feed the camera its truth (and route what must be routed) until the returned close is awaited."""
+
+    def ready_line(self, camera_url: str) -> str: ...
+
+
+def autopilot_for(config: Px4SihConfig | ArduCopterConfig) -> RealAutopilot:
+    if isinstance(config, ArduCopterConfig):
+        from sitl_bridge.autopilots.ardupilot_run import ArduCopterSitl
+
+        return ArduCopterSitl(config)
+    from sitl_bridge.autopilots.px4 import Px4Sih
+
+    return Px4Sih(config)
 
 
 @dataclass(frozen=True, kw_only=True)
 class RealSitlConfig:
     field_dir: Path
-    px4: Px4SihConfig
+    autopilot: Px4SihConfig | ArduCopterConfig
     camera_url: str = "tcp://127.0.0.1:5600"
     camera: CameraModel = CameraModel()
     exposure_s: float | None = None
@@ -36,7 +68,7 @@ class RealSitlConfig:
     max_sim_time_s: float | None = None
 
 
-class Px4SihRun:
+class RealSitlRun:
     """One run; `exit_code` once it is over."""
 
     def __init__(self, config: RealSitlConfig, *, on_ready: Callable[[str], None] | None = None):
@@ -46,10 +78,10 @@ class Px4SihRun:
         if not field_dir.is_dir():
             raise UserError(f"{field_dir}: not a field folder")
         folder = load_field_dir(field_dir)
-        self.px4_config = config.px4
+        self.autopilot = autopilot_for(config.autopilot)
         self.config = config
         self.on_ready = on_ready
-        # what can be refused is refused before PX4 starts
+        # what can be refused is refused before the autopilot starts
         self.emulator = CameraEmulator.from_file(
             folder.orthomosaic or field_dir / "orthomosaic.tif", config.camera, exposure_s=config.exposure_s
         )
@@ -71,15 +103,10 @@ class Px4SihRun:
                 self._loop.call_soon_threadsafe(self._stop.set)
 
     def ready_line(self) -> str:
-        ports = self.px4_config.ports
-        return (
-            f"sitl ready: mavlink -> udpout://127.0.0.1:{ports.api_remote}, "
-            f"udpout://127.0.0.1:{ports.gcs_remote}, camera on {self.server.url} (PX4 SITL, SIH, instance "
-            f"{self.px4_config.instance}; log {self.px4_config.workdir / 'px4.log'})"
-        )
+        return self.autopilot.ready_line(self.server.url)
 
     def run(self) -> int:
-        self.process = start_px4(self.px4_config, tcp_ports=(self.server.port,) if self.server.port else ())
+        self.process = self.autopilot.start((self.server.port,) if self.server.port else ())
         try:
             asyncio.run(self._serve())
         finally:
@@ -103,14 +130,16 @@ class Px4SihRun:
             self.emulator,
             self.server,
             camera=self.config.camera,
-            home_amsl=self.px4_config.home[2],
+            home_amsl=self.autopilot.home_amsl,
             blur=self.config.blur,
             encoding=self.config.encoding,
-            source="px4-sih",
+            source=self.autopilot.source,
         )
-        transport, _ = await loop.create_datagram_endpoint(
-            lambda: self.camera, local_addr=("127.0.0.1", self.px4_config.ports.truth_remote)
-        )
+        try:
+            close_truth = await self.autopilot.connect(self.camera, self.process)
+        except BaseException:
+            await self.server.close()
+            raise
         if self.on_ready is not None:
             self.on_ready(self.ready_line())
         took_off = False
@@ -119,14 +148,14 @@ class Px4SihRun:
             while not stop.is_set():
                 await asyncio.wait({stopped}, timeout=POLL_S)
                 if not self.process.running():
-                    self._end(1, f"PX4 SITL exited during the run: {self.process.log_tail()}")
+                    self._end(1, f"{self.process.name} exited during the run: {self.process.log_tail()}")
                     return
                 latest = self.camera.latest
                 if latest is None:
                     continue
                 took_off = took_off or latest.alt > AIRBORNE_ALT_M
                 if self.config.exit_on_landed and took_off and self.camera.armed is False:
-                    # PX4 disarms a second or two after it lands; its clients hear it at its heartbeat rate
+                    # the autopilot disarms a second or two after it lands; its clients hear it at 1 Hz
                     await asyncio.wait({stopped}, timeout=LINGER_S)
                     self._end(0, "landed and disarmed")
                     return
@@ -136,7 +165,7 @@ class Px4SihRun:
             self._end(0, "stopped")
         finally:
             stopped.cancel()
-            transport.close()
+            await close_truth()
             await self.server.close()
 
     def _end(self, code: int, reason: str) -> None:
