@@ -372,11 +372,11 @@ def test_evaluate_on_px4_refuses_what_cannot_apply_before_any_flight(tmp_path):
     folder = fake_px4(tmp_path / "px4", "exit 0")
     for settings, message in (
         ({"autopilot": "px4-sih", "px4_sitl": tmp_path}, "no executable bin/px4 there"),
-        ({"autopilot": "builtin", "speedup": 2.0}, "--px4-sitl and --speedup are for --autopilot px4-sih"),
+        ({"autopilot": "builtin", "speedup": 2.0}, "--speedup are for a real autopilot"),
         ({"autopilot": "px4-sih", "px4_sitl": folder, "speedup": 0.0}, "--speedup must be in (0, 10]"),
         ({"autopilot": "px4-sih", "px4_sitl": folder, "gps_noise_m": 1.0}, "PX4 SIH simulates its own GNSS"),
         ({"autopilot": "px4-sih", "px4_sitl": folder, "ray": RaySettings()}, "--ray flies the built-in"),
-        ({"autopilot": "px4-sih", "px4_sitl": folder, "jobs": 11}, "at most 10 PX4 instances"),
+        ({"autopilot": "px4-sih", "px4_sitl": folder, "jobs": 11}, "at most 10 PX4 SIH instances"),
         ({"autopilot": "px4-sih", "px4_sitl": folder, "true_poses": True, "gcp_markers": 5}, "--gcps and"),
     ):
         with pytest.raises(UserError) as refused:
@@ -426,7 +426,7 @@ def test_flights_side_by_side_take_px4_instances_nothing_else_holds():
     pool = InstancePool(3, usable=lambda instance: instance != 0)  # instance 0's ports: another PX4's
     with pool.take() as first, pool.take() as second:
         assert (first, second) == (1, 2)
-        with pytest.raises(StageError, match="no PX4 instance free"), pool.take():
+        with pytest.raises(StageError, match="no SITL instance free"), pool.take():
             pass
     with pool.take() as again:
         assert again == 1

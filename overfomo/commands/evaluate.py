@@ -38,6 +38,9 @@ an upper reference for any cr-driven law with this model and vehicle, reported b
 """
 
 
+EVALUATION_TITLES = {"px4-sih": " on PX4 SITL (SIH)", "ardupilot-sitl": " on ArduCopter SITL"}
+
+
 def register(subparsers) -> None:
     from overfomo.evaluation.specs import METHODS
 
@@ -111,9 +114,10 @@ def register(subparsers) -> None:
         "--autopilot",
         choices=AUTOPILOTS,
         default="builtin",
-        help="the vehicle every flight flies: 'builtin' (the bridge's, in lockstep; the default) or "
+        help="the vehicle every flight flies: 'builtin' (the bridge's, in lockstep; the default), "
         "'px4-sih' (real PX4 SITL with SIH, `overfomo sitl --autopilot px4-sih`: PX4's own flight control, "
-        "in its own time; flights side by side on PX4 instances 0, 1, ...)",
+        "in its own time) or 'ardupilot-sitl' (real ArduCopter SITL); on a real autopilot the flights go "
+        "side by side on instances 0, 1, ...",
     )
     p.add_argument(
         "--px4-sitl",
@@ -123,19 +127,27 @@ def register(subparsers) -> None:
         help="with --autopilot px4-sih: the PX4 SITL folder (bin/px4 and etc/; default $OVERFOMO_PX4_SITL)",
     )
     p.add_argument(
+        "--ardupilot-sitl",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="with --autopilot ardupilot-sitl: the ArduCopter SITL folder (arducopter and copter.parm; "
+        "default $OVERFOMO_ARDUPILOT_SITL)",
+    )
+    p.add_argument(
         "--speedup",
         type=float,
         default=1.0,
         metavar="X",
-        help="with --autopilot px4-sih: PX4_SIM_SPEED_FACTOR (default 1, real time). PX4 does not wait for "
-        "the companion: at X its frame budget is 1/X s of wall time, so keep X x the inference time "
-        "well under a second",
+        help="with a real autopilot: its speed-up (PX4_SIM_SPEED_FACTOR, ArduCopter's --speedup; default 1, "
+        "real time). Neither waits for the companion: at X its frame budget is 1/X s of wall time, so keep "
+        "X x the inference time well under a second",
     )
     p.add_argument(
         "--true-poses",
         action="store_true",
         help="score each flight with its frames at the true poses the simulator rendered them at (the "
-        "paper's exact geotags), not the vehicle's estimate: for --autopilot px4-sih, whose EKF is "
+        "paper's exact geotags), not the vehicle's estimate: for a real autopilot, whose EKF is "
         "decimetres and degrees off; the built-in vehicle's geotags are the truth already",
     )
     p.add_argument("--model", type=Path, default=None, help="segmentation model (default: the shipped one)")
@@ -226,8 +238,9 @@ def run(args: argparse.Namespace) -> int:
         flight_figures=args.flight_figures,
         ray=ray_settings(args),
         autopilot=args.autopilot,
-        title="OverFOMO evaluation" + (" on PX4 SITL (SIH)" if args.autopilot == "px4-sih" else ""),
+        title="OverFOMO evaluation" + EVALUATION_TITLES.get(args.autopilot, ""),
         px4_sitl=args.px4_sitl,
+        ardupilot_sitl=args.ardupilot_sitl,
         speedup=args.speedup,
         true_poses=args.true_poses,
     )

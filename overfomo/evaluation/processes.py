@@ -84,7 +84,7 @@ class PortAllocator:
 
 
 class InstancePool:
-    """PX4 SITL instance numbers (`-i N`, which moves PX4's ports) for flights side by side: each flight
+    """SITL instance numbers (PX4's `-i N`, ArduCopter's `-I N`: they move the ports) for flights side by side: each flight
     takes the lowest one that no other flight holds and `usable` accepts (its ports free on this machine),
     and gives it back when it ends."""
 
@@ -99,9 +99,9 @@ class InstancePool:
             instance = next((i for i in self._free if self._usable(i)), None)
             if instance is None:
                 raise StageError(
-                    "px4",
-                    "no PX4 instance free: each one's ports are taken",
-                    "stop the other PX4 SITL or ground station, or run fewer flights at once (--jobs)",
+                    "sitl",
+                    "no SITL instance free: each one's ports are taken",
+                    "stop the other SITL or ground station, or run fewer flights at once (--jobs)",
                 )
             self._free.remove(instance)
         try:
@@ -169,25 +169,31 @@ def _stop_group(proc: subprocess.Popen, *, grace_s: float = 5.0) -> None:
 
 
 @dataclass(frozen=True, kw_only=True)
-class Px4Vehicle:
-    """A flight's vehicle when it is PX4 SITL (`overfomo sitl --autopilot px4-sih`) instead of the built-in
-    one: PX4 sends its MAVLink to 14540 + instance, where the companion listens."""
+class RealVehicle:
+    """A flight's vehicle when it is a real autopilot's SITL (`overfomo sitl --autopilot px4-sih |
+    ardupilot-sitl`) instead of the built-in one: it sends its MAVLink to 14540 + instance, where the
+    companion listens."""
 
-    sitl_dir: Path  # bin/px4 and etc/
+    autopilot: str  # px4-sih | ardupilot-sitl
+    sitl_dir: Path  # PX4's bin/px4 and etc/, or ArduCopter's arducopter and copter.parm
     instance: int = 0
-    speed_factor: float = 1.0  # PX4_SIM_SPEED_FACTOR: PX4 does not wait for the companion
+    speed_factor: float = (
+        1.0  # PX4_SIM_SPEED_FACTOR or ArduCopter's --speedup: neither waits for the companion
+    )
 
     @property
     def api_port(self) -> int:
-        from sitl_bridge.autopilots.px4 import Px4Ports
+        return 14540 + self.instance  # both autopilots' (sitl_bridge.autopilots: Px4Ports, ArduPilotPorts)
 
-        return Px4Ports(self.instance).api_remote
+    @property
+    def dir_flag(self) -> str:
+        return "--px4-sitl" if self.autopilot == "px4-sih" else "--ardupilot-sitl"
 
 
 @dataclass(kw_only=True)
 class SitlFlight:
     """One simulated flight and the companion over loopback, on its own ports: the built-in vehicle in
-    lockstep, or PX4 SITL (`px4`) in its own time."""
+    lockstep, or a real autopilot's SITL (`real`) in its own time."""
 
     field_dir: Path
     log_dir: Path  # written through LOG.partial, renamed when the flight ended well
@@ -203,30 +209,32 @@ class SitlFlight:
     oracle_field: Path | None = None  # law "oracle": the field whose labels it reads (evaluation only)
     gps_noise_m: float = 0.0  # the simulated GNSS error (`overfomo sitl --gps-noise`); 0: exact geotags
     seed: int = 0  # of the GNSS noise (and the gusts)
-    px4: Px4Vehicle | None = None  # None: the built-in vehicle
+    real: RealVehicle | None = None  # None: the built-in vehicle
     ready_timeout_s: float = 90.0
     flight_timeout_s: float = 1800.0
 
     @property
-    def px4_workdir(self) -> Path:
-        return self.work_dir / "px4"
+    def autopilot_workdir(self) -> Path:
+        return self.work_dir / (
+            "px4" if self.real is None or self.real.autopilot == "px4-sih" else "ardupilot"
+        )
 
     def vehicle_args(self, mavlink_port: int) -> tuple[list[str], int]:
         """`overfomo sitl`'s vehicle flags, and the UDP port the companion listens on."""
-        if self.px4 is None:
+        if self.real is None:
             return ["--lockstep", "--mavlink", f"udpout://127.0.0.1:{mavlink_port}"], mavlink_port
         return [
             "--autopilot",
-            "px4-sih",
-            "--px4-sitl",
-            str(self.px4.sitl_dir),
+            self.real.autopilot,
+            self.real.dir_flag,
+            str(self.real.sitl_dir),
             "--instance",
-            str(self.px4.instance),
-            "--px4-workdir",
-            str(self.px4_workdir),
+            str(self.real.instance),
+            "--autopilot-workdir",
+            str(self.autopilot_workdir),
             "--speedup",
-            f"{self.px4.speed_factor:g}",
-        ], self.px4.api_port
+            f"{self.real.speed_factor:g}",
+        ], self.real.api_port
 
     def commands(self, mavlink_port: int, camera_port: int, partial: Path) -> tuple[list[str], list[str]]:
         vehicle, listen_port = self.vehicle_args(mavlink_port)
@@ -284,8 +292,8 @@ class SitlFlight:
         self.work_dir.mkdir(parents=True, exist_ok=True)
         partial = self.log_dir.with_name(self.log_dir.name + ".partial")
         shutil.rmtree(partial, ignore_errors=True)  # a previous, interrupted try of this flight
-        if self.px4 is not None:
-            shutil.rmtree(self.px4_workdir, ignore_errors=True)  # PX4 boots only in an empty folder
+        if self.real is not None:
+            shutil.rmtree(self.autopilot_workdir, ignore_errors=True)  # it boots only in an empty folder
         sitl_cmd, fly_cmd = self.commands(ports.udp(), ports.tcp(), partial)
         env = dict(os.environ, PYTHONUNBUFFERED="1")
         sitl_log, fly_log = self.work_dir / "sitl.log", self.work_dir / "fly.log"

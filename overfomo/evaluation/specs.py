@@ -24,6 +24,12 @@ FAST_RETURN_PARAMS = (
     "MPC_LAND_SPEED=1.5",
     "COM_DISARM_LAND=1",
 )
+# The same on ArduCopter (cm, cm/s): return at 10 m, descend and land briskly
+ARDUPILOT_FAST_RETURN_PARAMS = (
+    "RTL_ALT=1000",
+    "WPNAV_SPEED_DN=300",
+    "LAND_SPEED=150",
+)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -167,10 +173,12 @@ class EvalConfig:
     gcp_markers: int = 0
     title: str = "OverFOMO evaluation"
     ray: RaySettings | None = None  # None: flights in threads here (`jobs` at a time)
-    # The vehicle every flight flies: the built-in one in lockstep, or "px4-sih", PX4 SITL from `px4_sitl`
-    # (default $OVERFOMO_PX4_SITL) at PX4_SIM_SPEED_FACTOR `speedup`, flights side by side on PX4 instances.
+    # The vehicle every flight flies: the built-in one in lockstep, "px4-sih", PX4 SITL from `px4_sitl`
+    # (default $OVERFOMO_PX4_SITL) at PX4_SIM_SPEED_FACTOR `speedup`, or "ardupilot-sitl", ArduCopter SITL from
+    # `ardupilot_sitl` (default $OVERFOMO_ARDUPILOT_SITL) at its --speedup; flights side by side on instances.
     autopilot: str = "builtin"
     px4_sitl: Path | None = None
+    ardupilot_sitl: Path | None = None
     speedup: float = 1.0
     # Score each flight with its frames at the true poses the simulator rendered them at (the paper's exact
     # AirSim geotags), not the vehicle's estimate: PX4's EKF is decimetres and degrees off, and a 2 px
@@ -228,28 +236,48 @@ class EvalConfig:
         if self.autopilot not in AUTOPILOTS:
             raise UserError(f"--autopilot {self.autopilot!r}: choose from {', '.join(AUTOPILOTS)}")
         if self.autopilot == "builtin":
-            if self.px4_sitl is not None or self.speedup != 1.0:
+            if self.px4_sitl is not None or self.ardupilot_sitl is not None or self.speedup != 1.0:
                 raise UserError(
-                    "--px4-sitl and --speedup are for --autopilot px4-sih (the built-in vehicle "
-                    "flies in lockstep, as fast as the companion)"
+                    "--px4-sitl, --ardupilot-sitl and --speedup are for a real autopilot (the built-in "
+                    "vehicle flies in lockstep, as fast as the companion)"
                 )
             return
-        from sitl_bridge.autopilots.px4 import MAX_INSTANCE, check_sitl_dir
+        from sitl_bridge.autopilots import ardupilot, px4
 
-        self.px4_sitl = check_sitl_dir(self.px4_sitl or os.environ.get("OVERFOMO_PX4_SITL"))
+        name = "PX4 SIH" if self.autopilot == "px4-sih" else "ArduCopter SITL"
+        if self.autopilot == "px4-sih":
+            if self.ardupilot_sitl is not None:
+                raise UserError("--ardupilot-sitl is for --autopilot ardupilot-sitl")
+            self.px4_sitl = px4.check_sitl_dir(self.px4_sitl or os.environ.get("OVERFOMO_PX4_SITL"))
+        else:
+            if self.px4_sitl is not None:
+                raise UserError("--px4-sitl is for --autopilot px4-sih")
+            self.ardupilot_sitl = ardupilot.check_sitl_dir(
+                self.ardupilot_sitl or os.environ.get("OVERFOMO_ARDUPILOT_SITL")
+            )
+            if list(self.sitl_params) == list(FAST_RETURN_PARAMS):  # PX4's names: ArduCopter's own instead
+                self.sitl_params = list(ARDUPILOT_FAST_RETURN_PARAMS)
         if not (math.isfinite(self.speedup) and 0 < self.speedup <= 10):
             raise UserError(f"--speedup must be in (0, 10], got {self.speedup:g}")
         if self.gps_noise_m > 0:
-            raise UserError("--gps-noise is for the built-in vehicle: PX4 SIH simulates its own GNSS")
+            raise UserError(f"--gps-noise is for the built-in vehicle: {name} simulates its own GNSS")
         if self.ray is not None:
-            raise UserError("--ray flies the built-in vehicle only: PX4 instances are numbered per machine")
-        if self.jobs > MAX_INSTANCE + 1:
-            raise UserError(f"--jobs {self.jobs}: at most {MAX_INSTANCE + 1} PX4 instances run side by side")
+            raise UserError("--ray flies the built-in vehicle only: SITL instances are numbered per machine")
+        if self.jobs > px4.MAX_INSTANCE + 1:
+            raise UserError(
+                f"--jobs {self.jobs}: at most {px4.MAX_INSTANCE + 1} {name} instances run side by side"
+            )
         if not (self.true_poses or self.gcp_markers):
             log.warning(
-                "PX4's geotags are its EKF's (decimetres and degrees off): mosaics stitched from them score far "
-                "below the flight; give --true-poses to score the flight control, or --gcps 5 for a crew's mosaic"
+                "%s's geotags are its EKF's (decimetres and degrees off): mosaics stitched from them score far "
+                "below the flight; give --true-poses to score the flight control, or --gcps 5 for a crew's mosaic",
+                name,
             )
+
+    @property
+    def sitl_dir(self) -> Path | None:
+        """The real autopilot's SITL folder (after `check`)."""
+        return self.px4_sitl if self.autopilot == "px4-sih" else self.ardupilot_sitl
 
 
 def default_jobs() -> int:

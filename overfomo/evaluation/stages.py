@@ -20,7 +20,7 @@ from overfomo.evaluation.paths import EvalPaths
 from overfomo.evaluation.processes import (
     InstancePool,
     PortAllocator,
-    Px4Vehicle,
+    RealVehicle,
     SitlFlight,
     StageError,
     overfomo_command,
@@ -35,7 +35,7 @@ from overfomo.evaluation.specs import (
     Method,
     parse_field_spec,
 )
-from sitl_bridge.autopilots.px4 import MAX_INSTANCE, instance_free
+from sitl_bridge.autopilots import ardupilot, px4
 
 log = logging.getLogger(__name__)
 
@@ -140,7 +140,12 @@ class EvalContext:
     fly: FlyStage
     segmenter: SegmenterLike | None = None
     ports: PortAllocator = field(default_factory=PortAllocator)
-    px4_instances: InstancePool = field(default_factory=lambda: InstancePool(MAX_INSTANCE + 1, instance_free))
+    # one pool for both autopilots: an instance is free when neither's ports are taken
+    sitl_instances: InstancePool = field(
+        default_factory=lambda: InstancePool(
+            px4.MAX_INSTANCE + 1, lambda i: px4.instance_free(i) and ardupilot.instance_free(i)
+        )
+    )
     stop: threading.Event = field(default_factory=threading.Event)
     frames_seen: dict[str, int] = field(default_factory=dict)  # flight label -> frames logged so far
     _locks: dict[str, threading.Lock] = field(default_factory=dict)
@@ -225,16 +230,21 @@ def law_stage(ctx: EvalContext, method: Method, speed: float) -> Path | None:
 
 
 def fly_in_sitl(spec: FlightSpec, ctx: EvalContext) -> Path:
-    """Stage: fly one flight in simulation (the real thing): in the bridge in lockstep, or on PX4 SITL on a
-    PX4 instance of its own."""
+    """Stage: fly one flight in simulation (the real thing): in the bridge in lockstep, or on a real
+    autopilot's SITL on an instance of its own."""
     if ctx.config.autopilot == "builtin":
-        return _fly(spec, ctx, px4=None)
-    with ctx.px4_instances.take() as instance:
-        px4 = Px4Vehicle(sitl_dir=ctx.config.px4_sitl, instance=instance, speed_factor=ctx.config.speedup)
-        return _fly(spec, ctx, px4=px4)
+        return _fly(spec, ctx, real=None)
+    with ctx.sitl_instances.take() as instance:
+        real = RealVehicle(
+            autopilot=ctx.config.autopilot,
+            sitl_dir=ctx.config.sitl_dir,
+            instance=instance,
+            speed_factor=ctx.config.speedup,
+        )
+        return _fly(spec, ctx, real=real)
 
 
-def _fly(spec: FlightSpec, ctx: EvalContext, *, px4: Px4Vehicle | None) -> Path:
+def _fly(spec: FlightSpec, ctx: EvalContext, *, real: RealVehicle | None) -> Path:
     method = METHODS[spec.method]
     flight = SitlFlight(
         field_dir=ctx.fields[spec.field],
@@ -256,7 +266,7 @@ def _fly(spec: FlightSpec, ctx: EvalContext, *, px4: Px4Vehicle | None) -> Path:
         oracle_field=ctx.fields[spec.field] if method.law == "oracle" else None,
         gps_noise_m=ctx.config.gps_noise_m,
         seed=gnss_seed(spec.field),
-        px4=px4,
+        real=real,
     )
 
     def seen(frames: int) -> None:
