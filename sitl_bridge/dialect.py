@@ -9,6 +9,7 @@ import os
 os.environ["MAVLINK20"] = "1"  # before pymavlink: MAVLink 2 framing (signing, extensions)
 
 from pymavlink import mavutil
+from pymavlink.dialects.v20 import ardupilotmega  # ArduPilot's own messages (EKF_STATUS_REPORT), for its SITL
 from pymavlink.dialects.v20 import common as mavlink
 
-__all__ = ["mavlink", "mavutil"]
+__all__ = ["ardupilotmega", "mavlink", "mavutil"]

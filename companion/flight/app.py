@@ -60,6 +60,8 @@ from mission.signing_key import load_signing_key
 
 log = logging.getLogger(__name__)
 
+ARDUPILOT_ARM_WAIT_S = 60.0  # how long an ArduPilot that refuses to arm is asked again (its EKF converging)
+
 __all__ = ["EXIT_ABORTED", "EXIT_OK", "FlightResult", "FlyConfig", "fly"]
 
 
@@ -381,13 +383,23 @@ class Flight:
         """ArduPilot's way into a mission from the ground: arm in GUIDED, MAV_CMD_MISSION_START (AUTO, which
         flies the mission's take-off item)."""
         link, pipeline, events = self.link, self.pipeline, self.events
-        try:
-            events("arm", "arming in GUIDED")
-            events("mission_start", "starting the mission (MAV_CMD_MISSION_START: AUTO, taking off)")
-            await pipeline.while_awaiting(link.arm_into_mission())
-        except CommandFailed as exc:
-            events("start_failed", f"could not start the flight: {exc}")
-            return self._finish(f"start failed: {exc}", EXIT_ABORTED)
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + ARDUPILOT_ARM_WAIT_S
+        while True:
+            try:
+                events("arm", "arming in GUIDED")
+                await pipeline.while_awaiting(link.arm_into_mission())
+                break
+            except CommandFailed as exc:
+                # ArduPilot refuses to arm until its EKF has a position ("Arm: Need Position Estimate"),
+                # a few seconds after its GPS and home are there: it says why, and it is tried again.
+                if link.state.armed or loop.time() > deadline:
+                    events("start_failed", f"could not start the flight: {exc}")
+                    return self._finish(f"start failed: {exc}", EXIT_ABORTED)
+                said = link.state.status_texts[-1] if link.state.status_texts else "nothing"
+                events("arm_retry", f"arming refused ({exc.result}; the vehicle said: {said}); trying again")
+                await pipeline.while_awaiting(asyncio.sleep(2.0))
+        events("mission_start", "mission started (MAV_CMD_MISSION_START: AUTO, taking off)")
         if not await pipeline.wait_until(lambda s: s.in_air, 60.0):
             return self._finish("the vehicle did not take off within 60 s", EXIT_ABORTED)
         self.control.takeoff_t = link.vehicle_time

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from mission.errors import UserError
 from sitl_bridge.autopilots.process import SitlProcess, check_ports_free
-from sitl_bridge.dialect import mavlink
+from sitl_bridge.dialect import ardupilotmega, mavlink
 
 BINARY = "arducopter"
 DEFAULTS_FILE = "copter.parm"
@@ -190,17 +190,21 @@ POSE_STREAMS = (
     (mavlink.MAVLINK_MSG_ID_SYS_STATUS, 2.0),
     (mavlink.MAVLINK_MSG_ID_GPS_RAW_INT, 2.0),
     (mavlink.MAVLINK_MSG_ID_HOME_POSITION, 1.0),
+    (ardupilotmega.MAVLINK_MSG_ID_EKF_STATUS_REPORT, 2.0),
 )
 
 
 class Readiness:
-    """Whether ArduCopter is ready to arm, from its messages: pre-arm checks passed (SYS_STATUS), a 3D GPS
-    fix, and a home position. `missing()` names what is not there yet."""
+    """Whether ArduCopter is ready to arm in GUIDED, from its messages: pre-arm checks passed (SYS_STATUS), a
+    3D GPS fix, a home position, and the EKF's absolute horizontal position (EKF_STATUS_REPORT: without it
+    arming is refused, "Need Position Estimate", a few seconds after the rest is there). `missing()` names
+    what is not there yet."""
 
     def __init__(self) -> None:
         self.prearm_ok = False
         self.gps_fix = False
         self.home = False
+        self.ekf_position = False
 
     def observe(self, msg) -> None:
         kind = msg.get_type()
@@ -210,10 +214,12 @@ class Readiness:
             self.gps_fix = msg.fix_type >= mavlink.GPS_FIX_TYPE_3D_FIX
         elif kind == "HOME_POSITION":
             self.home = True
+        elif kind == "EKF_STATUS_REPORT":
+            self.ekf_position = bool(msg.flags & ardupilotmega.EKF_POS_HORIZ_ABS)
 
     @property
     def ready(self) -> bool:
-        return self.prearm_ok and self.gps_fix and self.home
+        return self.prearm_ok and self.gps_fix and self.home and self.ekf_position
 
     def missing(self) -> str:
         return ", ".join(
@@ -222,6 +228,7 @@ class Readiness:
                 ("pre-arm checks", self.prearm_ok),
                 ("a 3D GPS fix", self.gps_fix),
                 ("a home position", self.home),
+                ("an EKF position", self.ekf_position),
             )
             if not ok
         )

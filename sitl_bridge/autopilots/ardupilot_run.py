@@ -13,7 +13,7 @@ from sitl_bridge.autopilots.ardupilot import POSE_STREAMS, ArduCopterConfig, Rea
 from sitl_bridge.autopilots.camera import TruePoseCamera
 from sitl_bridge.autopilots.process import SitlProcess
 from sitl_bridge.autopilots.router import MavlinkRouter
-from sitl_bridge.dialect import mavlink
+from sitl_bridge.dialect import ardupilotmega, mavlink
 
 log = logging.getLogger(__name__)
 
@@ -43,7 +43,8 @@ class PoseLink:
 
     def __init__(self, port: int, camera: TruePoseCamera, readiness: Readiness):
         self.port, self.camera, self.readiness = port, camera, readiness
-        self.mav = mavlink.MAVLink(None, srcSystem=POSE_SYSID, srcComponent=mavlink.MAV_COMP_ID_CAMERA)
+        # ArduPilot's dialect (it holds common's messages too): EKF_STATUS_REPORT is its own
+        self.mav = ardupilotmega.MAVLink(None, srcSystem=POSE_SYSID, srcComponent=mavlink.MAV_COMP_ID_CAMERA)
         self.mav.robust_parsing = True
         self.target: int | None = None  # ArduCopter's system id, from its heartbeat
         self.sim_states = 0

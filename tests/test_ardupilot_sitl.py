@@ -1,0 +1,322 @@
+"""Real ArduPilot in the loop: `overfomo sitl --autopilot ardupilot-sitl` starts ArduCopter SITL (V4.6, its
+built-in multicopter physics) over a field, routes its SERIAL0 to UDP 14540 + i and rides the camera on its
+SIM_STATE, and the companion flies it as it flies PX4: the mission with home at item 0, ArduPilot's streams
+asked for, GUIDED + arm + MISSION_START, ArduPilot's mode names. ArduCopter comes from
+$OVERFOMO_ARDUPILOT_SITL (.ci/run unpacks it); without it the flights skip, saying how to get it, and under
+CI=true they fail. The bad-input checks need no ArduPilot: stand-ins and ports already taken.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import socket
+import stat
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from ci_mode import IN_CI, missing
+from cli_fixtures import run_cli
+
+from mission.synth import write_synthetic_field
+
+ARDUPILOT_SITL = os.environ.get("OVERFOMO_ARDUPILOT_SITL")
+NO_ARDUPILOT = (
+    "no ArduCopter SITL: set OVERFOMO_ARDUPILOT_SITL to a folder with arducopter and copter.parm (ArduPilot's "
+    "`./waf configure --board sitl && ./waf copter`; README, 'Fly ArduPilot SITL'); .ci/run unpacks one"
+)
+NEEDS_ARDUPILOT = pytest.mark.skipif(not ARDUPILOT_SITL and not IN_CI, reason=NO_ARDUPILOT)
+
+SPEEDUP = 4  # ArduCopter's --speedup: 4x faster, the same flight
+NOMINAL = 3.0
+INSTANCE = 7  # its ports 5830-5833, its link to 14547: off the defaults, and off the PX4 tests' instance 6
+
+
+def require_ardupilot() -> str:
+    if not ARDUPILOT_SITL:
+        missing(NO_ARDUPILOT)
+    return ARDUPILOT_SITL
+
+
+def arducopter_processes(workdir: Path) -> list[int]:
+    pids = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            if Path(os.readlink(proc / "cwd")) == workdir.resolve():
+                pids.append(int(proc.name))
+        except OSError:
+            continue
+    return pids
+
+
+def fake_arducopter(folder: Path, script: str) -> Path:
+    """A folder shaped like an ArduCopter SITL build whose arducopter runs `script` (sh)."""
+    folder.mkdir(parents=True)
+    (folder / "copter.parm").write_text("FRAME_CLASS 1\n")
+    binary = folder / "arducopter"
+    binary.write_text(f"#!/bin/sh\n{script}\n")
+    binary.chmod(binary.stat().st_mode | stat.S_IXUSR)
+    return folder
+
+
+@pytest.fixture(scope="module")
+def ardupilot_field(tmp_path_factory) -> Path:
+    return write_synthetic_field(tmp_path_factory.mktemp("ardupilot") / "field", seed=15, size_m=(12.0, 16.0))
+
+
+def sitl_ardupilot(field: Path, *extra: str, sitl_dir: str | Path, workdir: Path, timeout=120):
+    return run_cli(
+        "sitl",
+        "--field",
+        str(field),
+        "--autopilot",
+        "ardupilot-sitl",
+        "--ardupilot-sitl",
+        str(sitl_dir),
+        "--autopilot-workdir",
+        str(workdir),
+        *(extra if "--instance" in extra else ("--instance", str(INSTANCE), *extra)),
+        timeout=timeout,
+    )
+
+
+def one_line_error(done, message: str) -> None:
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode == 2, done.stderr
+    assert len(lines) == 1 and message in lines[0] and "Traceback" not in done.stderr, done.stderr
+
+
+# --- bad input: a one-line error, exit 2, nothing left running -------------------------------------------
+
+
+def test_a_folder_without_arducopter_is_a_one_line_error(ardupilot_field, tmp_path):
+    done = sitl_ardupilot(ardupilot_field, sitl_dir=tmp_path, workdir=tmp_path / "run")
+    one_line_error(done, "no executable arducopter there")
+    done = run_cli("sitl", "--field", str(ardupilot_field), "--autopilot", "ardupilot-sitl")
+    if not os.environ.get("OVERFOMO_ARDUPILOT_SITL"):
+        one_line_error(done, "no ArduCopter SITL: pass --ardupilot-sitl DIR")
+
+
+def test_an_arducopter_that_exits_at_start_is_a_one_line_error(ardupilot_field, tmp_path):
+    folder = fake_arducopter(tmp_path / "ap", "echo 'bind failed on port 5760'; exit 3")
+    done = sitl_ardupilot(ardupilot_field, sitl_dir=folder, workdir=tmp_path / "run")
+    one_line_error(done, "ArduCopter SITL exited at start (exit 3)")
+    assert "bind failed" in done.stderr  # what it said, so the user need not open the log
+
+
+def test_an_arducopter_not_ready_in_time_is_a_one_line_error_and_is_stopped(ardupilot_field, tmp_path):
+    folder = fake_arducopter(tmp_path / "ap", "echo 'Starting sketch'; exec sleep 600")
+    workdir = tmp_path / "run"
+    done = sitl_ardupilot(ardupilot_field, "--ready-timeout", "2", sitl_dir=folder, workdir=workdir)
+    one_line_error(done, "ArduCopter SITL was not ready within 2 s")
+    assert arducopter_processes(workdir) == []  # the stand-in's sleep was arducopter's process: stopped
+
+
+def test_port_5760_taken_is_a_one_line_error(ardupilot_field, tmp_path):
+    folder = fake_arducopter(tmp_path / "ap", "exit 0")
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as taken:
+        try:
+            taken.bind(("127.0.0.1", 5760))  # instance 0's SERIAL0, where ArduPilot users' tools connect
+        except OSError:
+            pass  # something else holds it: taken all the same
+        done = sitl_ardupilot(ardupilot_field, "--instance", "0", sitl_dir=folder, workdir=tmp_path / "run")
+    one_line_error(done, "TCP port 5760 is already taken")
+
+
+def test_flags_arducopter_has_no_use_for_are_refused(ardupilot_field, tmp_path):
+    folder = fake_arducopter(tmp_path / "ap", "exit 0")
+    for flags, message in (
+        (["--lockstep"], "--lockstep does not apply to --autopilot ardupilot-sitl"),
+        (["--px4-sitl", "x"], "--px4-sitl is for --autopilot px4-sih"),
+        (["--signing-key", "0" * 64], "does not set up signing on ArduCopter"),
+        (["--gcs", "udpout://127.0.0.1:14999"], "always sends to udpout://127.0.0.1:14550"),
+    ):
+        one_line_error(
+            sitl_ardupilot(ardupilot_field, *flags, sitl_dir=folder, workdir=tmp_path / "w"), message
+        )
+
+
+# --- ArduCopter itself ------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def ardupilot_flight(ardupilot_field, tmp_path_factory, model):
+    """The companion flies the synthetic field on ArduCopter SITL at --speedup 4, with nothing but its
+    --connect and --auto-start, then the log is scored."""
+    folder = tmp_path_factory.mktemp("ardupilot-flight")
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "overfomo",
+            "sitl",
+            "--field",
+            str(ardupilot_field),
+            "--autopilot",
+            "ardupilot-sitl",
+            "--ardupilot-sitl",
+            require_ardupilot(),
+            "--autopilot-workdir",
+            str(folder / "ardupilot"),
+            "--instance",
+            str(INSTANCE),
+            "--speedup",
+            str(SPEEDUP),
+            "--exit-on-landed",
+        ],
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        ready = proc.stderr.readline()
+        assert ready.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + INSTANCE}"), (
+            ready + proc.stderr.read()
+        )
+        done = run_cli(
+            "fly",
+            "--field",
+            str(ardupilot_field),
+            "--connect",
+            f"udpin://0.0.0.0:{14540 + INSTANCE}",
+            "--auto-start",
+            "--model",
+            str(model),
+            "--nominal",
+            str(NOMINAL),
+            "--log",
+            str(folder / "log"),
+            "--no-progress",
+            timeout=600,
+        )
+        sitl_code = proc.wait(120)
+    finally:
+        if proc.poll() is None:
+            proc.terminate()
+            proc.wait(30)
+    score = run_cli(
+        "score",
+        str(folder / "log"),
+        "--field",
+        str(ardupilot_field),
+        "--true-poses",
+        "--no-figures",
+        "--out",
+        str(folder / "score"),
+        timeout=600,
+    )
+    from companion.log.flight_log import read_flight_log
+
+    return {
+        "fly": done,
+        "sitl": sitl_code,
+        "log": read_flight_log(folder / "log"),
+        "folder": folder,
+        "score": score,
+    }
+
+
+@NEEDS_ARDUPILOT
+@pytest.mark.slow
+def test_the_companion_flies_every_survey_waypoint_on_arducopter_and_it_lands(ardupilot_flight):
+    done, log = ardupilot_flight["fly"], ardupilot_flight["log"]
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "mission complete" in done.stdout, done.stdout
+    assert ardupilot_flight["sitl"] == 0  # --exit-on-landed: ArduCopter landed and disarmed
+    items = log.metadata["mission"]["items"]
+    assert log.metadata["mission"]["home_item"] is True and items[0]["frame"] == 0  # home at item 0
+    survey = [i for i, item in enumerate(items) if item["command"] == 16 and i > 0]  # NAV_WAYPOINT
+    reached = {
+        int(m.group(1))
+        for e in log.events
+        if (m := re.search(r"Reached command #(\d+)", e.get("message", "")))
+    }
+    assert set(survey) <= reached, (survey, reached)  # none lost to item 0
+    assert any("Disarming motors" in e.get("message", "") for e in log.events)
+
+
+@NEEDS_ARDUPILOT
+@pytest.mark.slow
+def test_arducopter_frames_are_segmented_at_its_true_pose_and_named_in_its_modes(ardupilot_flight):
+    frames = ardupilot_flight["log"].frames
+    assert len(frames) > 20
+    assert all(f["cr"] is not None and f["cl"] is not None for f in frames)
+    assert all(f["true_lat"] is not None for f in frames)  # SIM_STATE reached the camera
+    assert {f["mode"] for f in frames if f.get("adapting")} == {"AUTO"}  # ArduPilot's name, not MAVSDK's
+    modes = [e["message"] for e in ardupilot_flight["log"].events if e["kind"] == "mode"]
+    assert "AUTO: adapting the speed" in modes, modes
+
+
+@NEEDS_ARDUPILOT
+@pytest.mark.slow
+def test_every_speed_commanded_on_arducopter_is_the_law(ardupilot_flight):
+    from companion.law.speed_law import OverFomoLaw
+
+    law = OverFomoLaw(NOMINAL, 1.0)
+    log = ardupilot_flight["log"]
+    resets = sorted(e["t"] for e in log.events if e["kind"] == "fallback" and e["t"] is not None)
+    checked = 0
+    for f in log.frames:
+        while resets and f["t"] > resets[0] - 1.0:
+            resets.pop(0)
+            law.reset()
+        if not f.get("adapting"):
+            continue
+        if f["fallback"] or f["cr"] is None:
+            law.reset()
+            continue
+        assert f["speed_cmd"] == pytest.approx(law.step(f["cr"], f["cl"]), abs=1e-9), f["t"]
+        checked += 1
+    assert checked >= 10
+    assert any(f["sent"] and f["ack_ms"] is not None for f in log.frames)
+
+
+@NEEDS_ARDUPILOT
+@pytest.mark.slow
+def test_an_arducopter_log_stitches_and_scores(ardupilot_flight):
+    score = ardupilot_flight["score"]
+    assert score.returncode == 0, score.stderr[-2000:]
+    result = json.loads((ardupilot_flight["folder"] / "score" / "score.json").read_text())
+    assert result["iou_crop"] > 0.5 and result["iou_weed"] > 0.1, result
+
+
+@NEEDS_ARDUPILOT
+@pytest.mark.slow
+def test_no_arducopter_outlives_sitl(ardupilot_field, tmp_path):
+    workdir = tmp_path / "run"
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "overfomo",
+            "sitl",
+            "--field",
+            str(ardupilot_field),
+            "--autopilot",
+            "ardupilot-sitl",
+            "--ardupilot-sitl",
+            require_ardupilot(),
+            "--autopilot-workdir",
+            str(workdir),
+            "--instance",
+            str(INSTANCE + 1),
+            "--speedup",
+            str(SPEEDUP),
+        ],
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    line = proc.stderr.readline()
+    assert line.startswith("sitl ready"), line + proc.stderr.read()
+    assert arducopter_processes(workdir)
+    proc.kill()  # SIGKILL: it cannot stop ArduCopter; the kernel's parent-death signal does
+    proc.wait(10)
+    deadline = time.monotonic() + 20
+    while arducopter_processes(workdir) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert arducopter_processes(workdir) == []
