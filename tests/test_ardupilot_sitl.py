@@ -282,7 +282,7 @@ def test_an_arducopter_log_stitches_and_scores(ardupilot_flight):
     score = ardupilot_flight["score"]
     assert score.returncode == 0, score.stderr[-2000:]
     result = json.loads((ardupilot_flight["folder"] / "score" / "score.json").read_text())
-    assert result["iou_crop"] > 0.5 and result["iou_weed"] > 0.1, result
+    assert result["iou"]["crop"] > 0.5 and result["iou"]["weed"] > 0.1, result["iou"]
 
 
 @NEEDS_ARDUPILOT

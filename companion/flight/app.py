@@ -4,7 +4,8 @@
     connect     MAVSDK link; wait for a position fix and home (bounded); check the mission is for here
     log         create the flight log (nothing is written before every input has been checked)
     upload      upload the mission and verify it by downloading it
-    start       --auto-start: arm, take off, AUTO.MISSION; otherwise wait for the pilot to start it
+    start       --auto-start: take off into the mission, each autopilot its way (companion.flight.takeoff);
+                otherwise wait for the pilot to start it
     loop        every frame through the pipeline (companion.flight.pipeline); the outcome machine (companion.flight.outcome)
                 says when and how the flight ends
     shutdown    after the mission (and the landing, if it returns), or when it cannot go on
@@ -46,6 +47,7 @@ from companion.flight.preflight import (
     mission_with_home_item,
     plan_for_vehicle,
 )
+from companion.flight.takeoff import StartFailed, take_off_for
 from companion.law.control import MISSION_MODE, SpeedPlanner
 from companion.law.file import LoadedLaw
 from companion.link.autopilot import ARDUPILOT
@@ -59,8 +61,6 @@ from mission.errors import UserError
 from mission.signing_key import load_signing_key
 
 log = logging.getLogger(__name__)
-
-ARDUPILOT_ARM_WAIT_S = 60.0  # how long an ArduPilot that refuses to arm is asked again (its EKF converging)
 
 __all__ = ["EXIT_ABORTED", "EXIT_OK", "FlightResult", "FlyConfig", "fly"]
 
@@ -351,58 +351,15 @@ class Flight:
                 )
             events("mission_start", "the pilot started the mission")
             return True
-        if link.state.autopilot == ARDUPILOT:
-            return await self._start_ardupilot()
         try:
-            for attempt in range(1, 4):
-                events("arm", "arming")
-                await pipeline.while_awaiting(link.arm())
-                events("takeoff", "taking off")
-                try:
-                    await pipeline.while_awaiting(link.takeoff())
-                    break
-                except CommandFailed as exc:
-                    # An autopilot disarms by itself when the take-off does not follow the arming soon
-                    # enough (PX4: COM_DISARM_PRFLT); on a lossy link the take-off can come late.
-                    if attempt == 3 or link.state.in_air:
-                        raise
-                    events("takeoff_retry", f"take-off refused ({exc.result}); arming again")
-            if not await pipeline.wait_until(lambda s: s.in_air, 60.0):
-                return self._finish("the vehicle did not take off within 60 s", EXIT_ABORTED)
-            self.control.takeoff_t = link.vehicle_time
-            events("mission_start", "starting the mission (AUTO.MISSION)")
-            await pipeline.while_awaiting(link.start_mission())
+            self.control.takeoff_t = await take_off_for(link.state.autopilot)(link, pipeline, events)
+        except StartFailed as exc:
+            return self._finish(str(exc), EXIT_ABORTED)
         except CommandFailed as exc:
             events("start_failed", f"could not start the flight: {exc}")
             if link.state.in_air:
                 await self.control.return_to_launch("start failed")
             return self._finish(f"start failed: {exc}", EXIT_ABORTED)
-        return True
-
-    async def _start_ardupilot(self) -> bool:
-        """ArduPilot's way into a mission from the ground: arm in GUIDED, MAV_CMD_MISSION_START (AUTO, which
-        flies the mission's take-off item)."""
-        link, pipeline, events = self.link, self.pipeline, self.events
-        loop = asyncio.get_running_loop()
-        deadline = loop.time() + ARDUPILOT_ARM_WAIT_S
-        while True:
-            try:
-                events("arm", "arming in GUIDED")
-                await pipeline.while_awaiting(link.arm_into_mission())
-                break
-            except CommandFailed as exc:
-                # ArduPilot refuses to arm until its EKF has a position ("Arm: Need Position Estimate"),
-                # a few seconds after its GPS and home are there: it says why, and it is tried again.
-                if link.state.armed or loop.time() > deadline:
-                    events("start_failed", f"could not start the flight: {exc}")
-                    return self._finish(f"start failed: {exc}", EXIT_ABORTED)
-                said = link.state.status_texts[-1] if link.state.status_texts else "nothing"
-                events("arm_retry", f"arming refused ({exc.result}; the vehicle said: {said}); trying again")
-                await pipeline.while_awaiting(asyncio.sleep(2.0))
-        events("mission_start", "mission started (MAV_CMD_MISSION_START: AUTO, taking off)")
-        if not await pipeline.wait_until(lambda s: s.in_air, 60.0):
-            return self._finish("the vehicle did not take off within 60 s", EXIT_ABORTED)
-        self.control.takeoff_t = link.vehicle_time
         return True
 
     def _view(self) -> VehicleView:

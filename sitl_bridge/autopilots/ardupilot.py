@@ -28,10 +28,10 @@ OVERRIDES_FILE = "overfomo.parm"  # written in the work folder: ours, read after
 LISTENING_LINE = r"Waiting for connection"
 MAX_INSTANCE = 9  # as for PX4: an evaluation's instances stay within 0-9
 DEFAULT_READY_TIMEOUT_S = 120.0  # GPS, EKF and pre-arm checks: 41 simulated s after start
-# ArduCopter SITL's battery (SIM_BATT_*, BATT_MONITOR 4 in copter.parm) draws what its motors draw: about
-# this in a hover with its default quad (measured, BATTERY_STATUS.current_battery): BATT_CAPACITY follows
-# from the battery's minutes.
-HOVER_CURRENT_A = 13.5
+# ArduCopter SITL's battery (SIM_BATT_*, BATT_MONITOR 4 in copter.parm) draws what its motors draw: 26.8-27.1
+# A with its default quad, hovering and surveying at 3-6 m/s (BATTERY_STATUS.current_battery, 2026-12-24):
+# BATT_CAPACITY follows from the battery's minutes.
+HOVER_CURRENT_A = 27.0
 
 
 @dataclass(frozen=True)
