@@ -244,3 +244,18 @@ def test_the_router_gives_each_udp_client_every_frame_and_the_autopilot_what_cli
     datagrams, frames, to_autopilot = asyncio.run(scenario())
     assert datagrams == frames  # one whole frame a datagram, byte for byte
     assert to_autopilot == b"from the companion"
+
+
+def test_the_companion_says_which_battery_failsafe_acts_first():
+    from companion.link.autopilot import battery_failsafe_note
+
+    params = {"BATT_FS_LOW_ACT": 2.0, "BATT_LOW_MAH": 2250.0, "BATT_CAPACITY": 11250.0, "BATT_LOW_VOLT": 10.5}
+    note = battery_failsafe_note(params, 30.0)
+    assert note.startswith(
+        "ArduPilot's low-battery failsafe (RTL) acts at 20 % left (BATT_LOW_MAH 2250 of 11250 mAh)"
+    )
+    assert "or 10.5 V" in note and "after the companion's guard" in note
+    assert "before the companion's guard" in battery_failsafe_note(params, 20.0)
+    alone = battery_failsafe_note({**params, "BATT_FS_LOW_ACT": 0.0}, 30.0)
+    assert "takes no action" in alone and "returns at 30 %, alone" in alone
+    assert "unknown" in battery_failsafe_note({}, None)

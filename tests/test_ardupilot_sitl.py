@@ -145,11 +145,9 @@ def test_flags_arducopter_has_no_use_for_are_refused(ardupilot_field, tmp_path):
 # --- ArduCopter itself ------------------------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
-def ardupilot_flight(ardupilot_field, tmp_path_factory, model):
-    """The companion flies the synthetic field on ArduCopter SITL at --speedup 4, with nothing but its
-    --connect and --auto-start, then the log is scored."""
-    folder = tmp_path_factory.mktemp("ardupilot-flight")
+def fly_on_arducopter(field: Path, folder: Path, model: Path, instance: int, *sitl_args: str) -> dict:
+    """`overfomo sitl --autopilot ardupilot-sitl` at --speedup 4 with `sitl_args`, and the companion flying
+    the field on it with nothing but its --connect and --auto-start; (fly, sitl's exit code, the log)."""
     proc = subprocess.Popen(
         [
             sys.executable,
@@ -157,7 +155,7 @@ def ardupilot_flight(ardupilot_field, tmp_path_factory, model):
             "overfomo",
             "sitl",
             "--field",
-            str(ardupilot_field),
+            str(field),
             "--autopilot",
             "ardupilot-sitl",
             "--ardupilot-sitl",
@@ -165,25 +163,26 @@ def ardupilot_flight(ardupilot_field, tmp_path_factory, model):
             "--autopilot-workdir",
             str(folder / "ardupilot"),
             "--instance",
-            str(INSTANCE),
+            str(instance),
             "--speedup",
             str(SPEEDUP),
             "--exit-on-landed",
+            *sitl_args,
         ],
         stderr=subprocess.PIPE,
         text=True,
     )
     try:
         ready = proc.stderr.readline()
-        assert ready.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + INSTANCE}"), (
+        assert ready.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + instance}"), (
             ready + proc.stderr.read()
         )
         done = run_cli(
             "fly",
             "--field",
-            str(ardupilot_field),
+            str(field),
             "--connect",
-            f"udpin://0.0.0.0:{14540 + INSTANCE}",
+            f"udpin://0.0.0.0:{14540 + instance}",
             "--auto-start",
             "--model",
             str(model),
@@ -199,7 +198,17 @@ def ardupilot_flight(ardupilot_field, tmp_path_factory, model):
         if proc.poll() is None:
             proc.terminate()
             proc.wait(30)
-    score = run_cli(
+    from companion.log.flight_log import read_flight_log
+
+    return {"fly": done, "sitl": sitl_code, "log": read_flight_log(folder / "log"), "folder": folder}
+
+
+@pytest.fixture(scope="module")
+def ardupilot_flight(ardupilot_field, tmp_path_factory, model):
+    """The ordinary flight over the synthetic field, then its log scored."""
+    folder = tmp_path_factory.mktemp("ardupilot-flight")
+    flight = fly_on_arducopter(ardupilot_field, folder, model, INSTANCE)
+    flight["score"] = run_cli(
         "score",
         str(folder / "log"),
         "--field",
@@ -210,15 +219,7 @@ def ardupilot_flight(ardupilot_field, tmp_path_factory, model):
         str(folder / "score"),
         timeout=600,
     )
-    from companion.log.flight_log import read_flight_log
-
-    return {
-        "fly": done,
-        "sitl": sitl_code,
-        "log": read_flight_log(folder / "log"),
-        "folder": folder,
-        "score": score,
-    }
+    return flight
 
 
 @NEEDS_ARDUPILOT
@@ -320,3 +321,39 @@ def test_no_arducopter_outlives_sitl(ardupilot_field, tmp_path):
     while arducopter_processes(workdir) and time.monotonic() < deadline:
         time.sleep(0.1)
     assert arducopter_processes(workdir) == []
+
+
+@NEEDS_ARDUPILOT
+@pytest.mark.slow
+def test_arducopters_battery_failsafe_returns_it_and_the_companion_commands_nothing(
+    ardupilot_field, tmp_path, model
+):
+    """ArduCopter's own low-battery failsafe (BATT_FS_LOW_ACT 2: RTL) set to act some 20 s after take-off:
+    the companion says beforehand that it acts first, and once it does, sends nothing more."""
+    capacity = 2250  # mAh: a 5-minute battery at ArduCopter SITL's 27 A
+    flight = fly_on_arducopter(
+        ardupilot_field,
+        tmp_path,
+        model,
+        INSTANCE + 2,
+        "--battery-minutes",
+        "5",
+        "--param",
+        "BATT_FS_LOW_ACT=2",
+        "--param",
+        f"BATT_LOW_MAH={capacity - 150}",
+    )
+    done, log = flight["fly"], flight["log"]
+    assert done.returncode == 3, done.stdout[-3000:]
+    events = log.events
+    note = next(e for e in events if e["kind"] == "battery_failsafe")["message"]
+    assert "failsafe (RTL) acts at 93 % left" in note and "before the companion's guard" in note, note
+    start = next(i for i, e in enumerate(events) if e["kind"] == "failsafe")
+    assert "battery" in events[start]["message"].lower() or "CRITICAL" in events[start]["message"], events[
+        start
+    ]
+    assert not {"speed_sent", "rtl", "hold", "land"} & {e["kind"] for e in events[start:]}
+    later = [f for f in log.frames if f["t"] >= events[start]["t"] + 1.0]
+    assert later and not any(f.get("sent") for f in later)
+    assert "RTL" in {f["mode"] for f in later}  # ArduPilot's own return, in its own word
+    assert flight["sitl"] == 0  # it landed and disarmed

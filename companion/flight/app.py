@@ -50,7 +50,7 @@ from companion.flight.preflight import (
 from companion.flight.takeoff import StartFailed, take_off_for
 from companion.law.control import MISSION_MODE, SpeedPlanner
 from companion.law.file import LoadedLaw
-from companion.link.autopilot import ARDUPILOT
+from companion.link.autopilot import ARDUPILOT, BATTERY_FAILSAFE_PARAMS, battery_failsafe_note
 from companion.link.mavsdk_native import CommandFailed
 from companion.link.mission_transfer import download_vehicle_mission, to_mavsdk_item, upload_and_verify
 from companion.link.signing import SigningRouter, mavutil_address
@@ -157,6 +157,9 @@ async def fly(config: FlyConfig, *, segmenter: Segmenter | None = None, progress
             "start",
             f"law: {law.kind}, {inputs.law.source}; nominal {law.nominal} m/s, q {law.q} m/s; log {log_dir}",
         )
+        if autopilot == ARDUPILOT:  # which battery failsafe acts first: the autopilot's or the companion's
+            params = {name: await link.param_value(name) for name in BATTERY_FAILSAFE_PARAMS}
+            events("battery_failsafe", battery_failsafe_note(params, config.guards.battery_reserve_pct))
         flight = Flight(
             config,
             link,

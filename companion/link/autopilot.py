@@ -75,3 +75,51 @@ def with_home_item(items: list[MissionItem], home: tuple[float, float, float]) -
         z=alt,
     )
     return [home_item, *(replace(item, seq=item.seq + 1) for item in items)]
+
+
+# Each autopilot's top horizontal speed parameter, and its unit in m/s
+SPEED_LIMIT_PARAM = {PX4: ("MPC_XY_VEL_MAX", 1.0), ARDUPILOT: ("WPNAV_SPEED", 0.01)}
+
+# ArduPilot's battery failsafe: what BATT_FS_LOW_ACT does (ArduCopter's parameter table, not MAVLink)
+BATTERY_FAILSAFE_ACTIONS = {
+    0: "no action",
+    1: "Land",
+    2: "RTL",
+    3: "SmartRTL or RTL",
+    4: "SmartRTL or Land",
+    5: "Terminate",
+    6: "DO_LAND_START or RTL",
+    7: "Brake or Land",
+}
+BATTERY_FAILSAFE_PARAMS = ("BATT_FS_LOW_ACT", "BATT_LOW_MAH", "BATT_CAPACITY", "BATT_LOW_VOLT")
+
+
+def battery_failsafe_note(params: dict[str, float | None], reserve_pct: float | None) -> str:
+    """What ArduPilot's low-battery failsafe will do beside the companion's battery guard, in one line, from
+    its BATT_* parameters (any of them None: not read)."""
+    action = params.get("BATT_FS_LOW_ACT")
+    guard = (
+        "no battery guard" if reserve_pct is None else f"the companion's guard returns at {reserve_pct:g} %"
+    )
+    if action is None:
+        return f"ArduPilot's low-battery failsafe is unknown (BATT_FS_LOW_ACT not read); {guard}"
+    what = BATTERY_FAILSAFE_ACTIONS.get(int(action), f"action {int(action)}")
+    if int(action) == 0:
+        return f"ArduPilot's low-battery failsafe takes no action (BATT_FS_LOW_ACT 0): {guard}, alone"
+    triggers = []
+    low_mah, capacity, low_volt = (params.get(k) for k in ("BATT_LOW_MAH", "BATT_CAPACITY", "BATT_LOW_VOLT"))
+    low_pct = None
+    if low_mah and capacity:
+        low_pct = 100.0 * low_mah / capacity
+        triggers.append(f"{low_pct:.0f} % left (BATT_LOW_MAH {low_mah:g} of {capacity:g} mAh)")
+    if low_volt:
+        triggers.append(f"{low_volt:g} V (BATT_LOW_VOLT)")
+    when = " or ".join(triggers) or "no threshold set"
+    order = ""
+    if low_pct is not None and reserve_pct is not None:
+        order = (
+            ": before the companion's guard, which then commands nothing"
+            if low_pct >= reserve_pct
+            else ": after the companion's guard"
+        )
+    return f"ArduPilot's low-battery failsafe ({what}) acts at {when}{order}; {guard}"

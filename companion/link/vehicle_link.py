@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 from pymavlink.dialects.v20 import common as mavlink
 
-from companion.link.autopilot import ARDUPILOT, ARDUPILOT_STREAMS, GUIDED
+from companion.link.autopilot import ARDUPILOT, ARDUPILOT_STREAMS, GUIDED, PX4, SPEED_LIMIT_PARAM
 from companion.link.geotag import Geotag, PositionHistory, VehicleClock, parse_global_position_int
 from companion.link.mavsdk_native import CommandFailed, NativeCalls, route_mavsdk_logs, settle
 from companion.link.vehicle_state import CLOCK_RESTART_S, VehicleState
@@ -482,18 +482,27 @@ class VehicleLink:
         except MissionRawError as exc:  # MAVSDK answers ERROR when no upload of its own is in flight
             raise CommandFailed("cancel_mission_upload()", str(exc)) from exc
 
-    async def speed_limit(self) -> float | None:
-        """The vehicle's top horizontal speed, if it answers within a second or so: PX4's MPC_XY_VEL_MAX
-        (m/s) or ArduPilot's WPNAV_SPEED (cm/s)."""
+    async def param_value(self, name: str, timeout_s: float = 3.0) -> float | None:
+        """One of the autopilot's parameters, float or integer; None when it does not answer in time or has
+        no such parameter. (Ask only for the autopilot's own names: MAVSDK retries a name the autopilot
+        does not know, and queues what is asked next behind it.)"""
         param = self._plugins["param"]
-        for name, scale in (("MPC_XY_VEL_MAX", 1.0), ("WPNAV_SPEED", 0.01)):
+        for getter in (param.get_param_float, param.get_param_int):
             try:
-                value = await self._native.blocking(param.get_param_float, name, timeout_s=1.5)
-            except Exception:  # noqa: BLE001 - an unknown parameter or no answer: no limit from it
-                continue
-            if value and value > 0:
-                return float(value) * scale
+                return float(await self._native.blocking(getter, name, timeout_s=timeout_s))
+            except TimeoutError:
+                return None
+            except Exception as exc:  # noqa: BLE001 - WRONG_TYPE: the other getter; anything else: unknown
+                if "WRONG_TYPE" not in str(exc):
+                    return None
         return None
+
+    async def speed_limit(self) -> float | None:
+        """The vehicle's top horizontal speed, if it says: PX4's MPC_XY_VEL_MAX (m/s) or ArduPilot's
+        WPNAV_SPEED (cm/s)."""
+        name, scale = SPEED_LIMIT_PARAM[self.state.autopilot or PX4]
+        value = await self.param_value(name)
+        return value * scale if value and value > 0 else None
 
     async def close(self) -> None:
         tasks, self._tasks = self._tasks, []

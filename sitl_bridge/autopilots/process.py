@@ -29,7 +29,7 @@ def _die_with_parent() -> None:  # in the child, between fork and exec
 
 def check_ports_free(udp: Sequence[int] = (), tcp: Sequence[int] = ()) -> None:
     """A UserError naming the first local port an autopilot instance needs that something already holds."""
-    for kind, ports in ((socket.SOCK_DGRAM, udp), (socket.SOCK_STREAM, tcp)):
+    for kind, ports in ((socket.SOCK_STREAM, tcp), (socket.SOCK_DGRAM, udp)):
         for port in ports:
             with socket.socket(socket.AF_INET, kind) as sock:
                 try:
