@@ -1,5 +1,5 @@
 """What the suite needs from the machine, and what its absence means: `.ci/run` sets CI=true and installs or
-unpacks what the tests need (chromium, buildah, PX4 SITL), so there a missing part fails the test; on a
+unpacks what the tests need (chromium, buildah, PX4 SITL, ArduCopter SITL), so there a missing part fails the test; on a
 user's clone it skips, saying how to get the part."""
 
 from __future__ import annotations

@@ -145,9 +145,17 @@ def test_flags_arducopter_has_no_use_for_are_refused(ardupilot_field, tmp_path):
 # --- ArduCopter itself ------------------------------------------------------------------------------------
 
 
-def fly_on_arducopter(field: Path, folder: Path, model: Path, instance: int, *sitl_args: str) -> dict:
+def fly_on_arducopter(
+    field: Path,
+    folder: Path,
+    model: Path,
+    instance: int,
+    *sitl_args: str,
+    mission_from=None,
+) -> dict:
     """`overfomo sitl --autopilot ardupilot-sitl` at --speedup 4 with `sitl_args`, and the companion flying
-    the field on it with nothing but its --connect and --auto-start; (fly, sitl's exit code, the log)."""
+    the field on it with nothing but its --connect and --auto-start; (fly, sitl's exit code, the log). With
+    `mission_from(instance)` (a ground station uploading it) the companion flies the vehicle's mission."""
     proc = subprocess.Popen(
         [
             sys.executable,
@@ -177,10 +185,11 @@ def fly_on_arducopter(field: Path, folder: Path, model: Path, instance: int, *si
         assert ready.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + instance}"), (
             ready + proc.stderr.read()
         )
+        if mission_from is not None:
+            mission_from(instance)
         done = run_cli(
             "fly",
-            "--field",
-            str(field),
+            *(("--mission-from-vehicle",) if mission_from is not None else ("--field", str(field))),
             "--connect",
             f"udpin://0.0.0.0:{14540 + instance}",
             "--auto-start",
@@ -357,3 +366,49 @@ def test_arducopters_battery_failsafe_returns_it_and_the_companion_commands_noth
     assert later and not any(f.get("sent") for f in later)
     assert "RTL" in {f["mode"] for f in later}  # ArduPilot's own return, in its own word
     assert flight["sitl"] == 0  # it landed and disarmed
+
+
+@NEEDS_ARDUPILOT
+@pytest.mark.slow
+def test_mavproxy_owns_the_mission_on_arducopter_home_row_and_all_and_the_companion_flies_it(
+    ardupilot_field, tmp_path, model
+):
+    """The ordinary .waypoints file (home at row 0, ArduPilot's own convention), uploaded by MAVProxy's `wp
+    load` on ArduCopter's SERIAL2: the companion flies it with --mission-from-vehicle from item 1, uploading
+    nothing, and every survey waypoint is reached."""
+    from mavproxy_fixtures import MavProxy
+
+    waypoints = tmp_path / "survey.waypoints"
+    planned = run_cli("plan", str(ardupilot_field), "--out", str(waypoints), "--nominal-speed", str(NOMINAL))
+    assert planned.returncode == 0, planned.stderr
+    (tmp_path / "mavproxy").mkdir()
+    sent: list[int] = []
+    proxies = []
+
+    def upload(instance: int) -> None:
+        mavproxy = MavProxy(f"tcp:127.0.0.1:{5763 + 10 * instance}", tmp_path / "mavproxy")  # SERIAL2
+        proxies.append(mavproxy)
+        mavproxy.wait_for(r"Detected vehicle", 60)
+        mavproxy.send(f"wp load {waypoints}")
+        sent.append(int(mavproxy.wait_for(r"Sent all (\d+) waypoints", 60).group(1)))
+        mavproxy.wait_for(r"Flight plan received", 60)
+
+    try:
+        flight = fly_on_arducopter(ardupilot_field, tmp_path, model, INSTANCE + 2, mission_from=upload)
+    finally:
+        for mavproxy in proxies:
+            mavproxy.close()
+    done, log = flight["fly"], flight["log"]
+    assert done.returncode == 0 and "mission complete" in done.stdout, done.stdout[-2000:] + done.stderr
+    assert flight["sitl"] == 0
+    mission = log.metadata["mission"]
+    assert mission["from_vehicle"] is True and mission["first_item"] == 1 and len(mission["items"]) == sent[0]
+    assert "uploaded" not in [e["kind"] for e in log.events]
+    survey = [i for i, item in enumerate(mission["items"]) if item["command"] == 16 and i > 0]
+    reached = {
+        int(m.group(1))
+        for e in log.events
+        if (m := re.search(r"Reached command #(\d+)", e.get("message", "")))
+    }
+    assert survey and set(survey) <= reached, (survey, reached)
+    assert any(f.get("adapting") and f["sent"] for f in log.frames)
