@@ -9,9 +9,10 @@ from types import SimpleNamespace
 
 import pytest
 
+from companion.link.connection_url import LinkError, check_connection_url
 from companion.link.geotag import PositionHistory, PositionSample, VehicleClock, parse_global_position_int
 from companion.link.mission_transfer import mission_differences, to_mavsdk_item
-from companion.link.vehicle_link import LinkConfig, LinkError, VehicleLink, check_connection_url
+from companion.link.vehicle_link import LinkConfig, VehicleLink
 from mission.errors import UnreachableError, UserError
 from mission.geodesy import LocalFrame
 

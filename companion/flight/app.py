@@ -51,10 +51,11 @@ from companion.flight.takeoff import StartFailed, take_off_for
 from companion.law.control import MISSION_MODE, SpeedPlanner
 from companion.law.file import LoadedLaw
 from companion.link.autopilot import ARDUPILOT, BATTERY_FAILSAFE_PARAMS, battery_failsafe_note
+from companion.link.connection_url import LinkError, check_connection_url
 from companion.link.mavsdk_native import CommandFailed
 from companion.link.mission_transfer import download_vehicle_mission, to_mavsdk_item, upload_and_verify
 from companion.link.signing import SigningRouter, mavutil_address
-from companion.link.vehicle_link import LinkConfig, LinkError, VehicleLink, check_connection_url
+from companion.link.vehicle_link import LinkConfig, VehicleLink
 from companion.log.flight_log import FlightLogWriter, check_log_folder
 from companion.perception.segmenter import Segmenter, load_segmenter
 from mission.errors import UserError

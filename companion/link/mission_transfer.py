@@ -13,7 +13,8 @@ from typing import Protocol
 
 from pymavlink.dialects.v20 import common as mavlink
 
-from companion.link.vehicle_link import CommandFailed, LinkError
+from companion.link.connection_url import LinkError
+from companion.link.mavsdk_native import CommandFailed
 from mission.items import ABSOLUTE_ALT_FRAMES, MissionItem, item_to_wire
 
 

@@ -1,9 +1,9 @@
 """The link to the autopilot, through MAVSDK (PyPI `mavsdk` >= 4, the native binding).
 
-`VehicleLink` connects, keeps a `VehicleState` (companion.link.vehicle_state) current from telemetry watchers
-(flight mode, armed, in air, mission progress, home, connection, the autopilot's
-system status, battery, STATUSTEXTs), records timestamped positions for geotagging (GLOBAL_POSITION_INT
-through MavlinkDirect, which keeps the message's `time_boot_ms`; companion.link.geotag), and sends commands.
+`VehicleLink` connects, tells the autopilot from its heartbeat (and asks ArduPilot for its streams: it sends
+none unasked; companion.link.autopilot), keeps a `VehicleState` (companion.link.vehicle_state) current from
+telemetry watchers (companion.link.telemetry: flight mode, armed, in air, mission progress, home, connection,
+system status, battery, STATUSTEXTs, and timestamped positions for geotagging), and sends commands.
 Every wait is bounded; every refusal comes back as a `CommandFailed` naming the call and MAVSDK's result,
 never as a traceback. MAVSDK keeps the connection: when an autopilot reboots or a link comes back, its
 heartbeats restore the same System, and the watchers here carry on; `VehicleState.connected` and the
@@ -15,25 +15,23 @@ Mission conversion and the verified upload live in companion.link.mission_transf
 from __future__ import annotations
 
 import asyncio
-import json
 import logging
 import time
-from collections.abc import AsyncIterator, Callable
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from pymavlink.dialects.v20 import common as mavlink
 
 from companion.link.autopilot import ARDUPILOT, ARDUPILOT_STREAMS, GUIDED, PX4, SPEED_LIMIT_PARAM
-from companion.link.geotag import Geotag, PositionHistory, VehicleClock, parse_global_position_int
+from companion.link.connection_url import CONNECTION_FORMS, LinkError, check_connection_url
+from companion.link.direct_command import command_long
+from companion.link.geotag import Geotag, PositionHistory, VehicleClock
 from companion.link.mavsdk_native import CommandFailed, NativeCalls, route_mavsdk_logs, settle
-from companion.link.vehicle_state import CLOCK_RESTART_S, VehicleState
-from mission.errors import UnreachableError, UserError
+from companion.link.telemetry import TelemetryWatchers
+from companion.link.vehicle_state import VehicleState
+from mission.errors import UnreachableError
 
 log = logging.getLogger(__name__)
-
-
-class LinkError(UserError):
-    """No fix, a mission the vehicle will not take, a connection URL MAVSDK refuses: the flight cannot start."""
 
 
 @dataclass(kw_only=True)
@@ -44,38 +42,6 @@ class LinkConfig:
     command_timeout_s: float = 5.0
     mission_timeout_s: float = 20.0  # per transfer (upload or download), tried up to 4 times
     position_rate_hz: float = 20.0  # geotags and the frame watchdog's clock
-
-
-# What MAVSDK's add_any_connection takes (udp:// and tcp:// are its deprecated spellings).
-CONNECTION_SCHEMES = (
-    "udpin",
-    "udpout",
-    "udp",
-    "tcpin",
-    "tcpout",
-    "tcp",
-    "serial",
-    "serial_flowcontrol",
-    "raw",
-)
-CONNECTION_FORMS = (
-    "udpin://0.0.0.0:14540, udpout://HOST:PORT, tcpout://HOST:PORT, serial:///dev/ttyACM0:921600"
-)
-
-
-def check_connection_url(url: str) -> None:
-    """A LinkError for a URL MAVSDK would refuse by its form (it also prints its own line to stderr then):
-    an unknown scheme, or a network one whose port is not a port number."""
-    scheme, sep, rest = url.partition("://")
-    scheme = scheme.lower()
-    if not sep or scheme not in CONNECTION_SCHEMES or (not rest and scheme != "raw"):
-        raise LinkError(f"cannot open MAVLink connection {url!r}: unknown form (forms: {CONNECTION_FORMS})")
-    if scheme.startswith(("udp", "tcp")):
-        _, colon, port = rest.rpartition(":")
-        if not colon or not port.isdigit() or not 0 < int(port) < 65536:
-            raise LinkError(
-                f"cannot open MAVLink connection {url!r}: {port!r} is not a port (forms: {CONNECTION_FORMS})"
-            )
 
 
 class VehicleLink:
@@ -91,8 +57,7 @@ class VehicleLink:
         self._mavsdk = None
         self._system = None
         self._plugins: dict = {}
-        self._tasks: list[asyncio.Task] = []
-        self._target: tuple[int, int] | None = None  # the autopilot's system and component id
+        self._telemetry: TelemetryWatchers | None = None
 
     async def __aenter__(self) -> VehicleLink:
         await self.connect()
@@ -140,40 +105,10 @@ class VehicleLink:
             "direct": MavlinkDirect(system),
             "param": Param(system),
         }
-        telemetry, mission = self._plugins["telemetry"], self._plugins["mission"]
-        self._watch(self._watch_connection(), "connection")
-        self._watch(self._watch_direct("SYSTEM_TIME", self.state.on_system_time), "system-time")
-        self._watch(self._watch_positions(), "positions")
-        self._watch(self._watch_direct("MISSION_ITEM_REACHED", self.state.on_item_reached), "item-reached")
-        self._watch(self._watch_direct("MISSION_CURRENT", self.state.on_mission_current), "mission-current")
-        self._watch(self._watch_direct("GPS_RAW_INT", self.state.on_gps_raw), "gps-raw")
-        self._watch(self._watch_heartbeats(), "heartbeat")
-        self._watch(self._watch_direct("BATTERY_STATUS", self.state.on_battery_status), "battery")
-        for name, subscription, handler in (
-            ("flight-mode", "flight_mode", self.state.on_mode),
-            ("armed", "armed", self.state.on_armed),
-            ("in-air", "in_air", self.state.on_in_air),
-            ("home", "home", self.state.on_home),
-            ("health", "health", self.state.on_health),
-            ("statustext", "status_text", self._on_status_text),
-        ):
-            self._watch(
-                self._watch_stream(
-                    self._native.stream(
-                        getattr(telemetry, f"subscribe_{subscription}"),
-                        getattr(telemetry, f"unsubscribe_{subscription}"),
-                    ),
-                    handler,
-                ),
-                name,
-            )
-        self._watch(
-            self._watch_stream(
-                self._native.stream(mission.subscribe_mission_progress, mission.unsubscribe_mission_progress),
-                self.state.on_progress,
-            ),
-            "progress",
+        self._telemetry = TelemetryWatchers(
+            self._native, self._plugins, system, self.state, self.positions, self.clock, self._on_event
         )
+        self._telemetry.start()
         if not await self.wait_until(lambda s: s.autopilot is not None, self.config.connect_timeout_s):
             await self.close()
             raise UnreachableError(
@@ -219,96 +154,6 @@ class VehicleLink:
                 )
             except CommandFailed as exc:  # a rate the vehicle will not set is not fatal
                 log.debug("%s refused: %s", name, exc)
-
-    def _watch(self, coro, name: str) -> None:
-        self._tasks.append(asyncio.create_task(coro, name=f"link-{name}"))
-
-    async def _watch_stream(self, stream, handler) -> None:
-        try:
-            async for value in stream:
-                handler(value)
-                self.state.touch()
-        finally:
-            await stream.aclose()
-
-    async def _watch_connection(self) -> None:
-        stream = self._native.stream(
-            self._system.subscribe_is_connected, self._system.unsubscribe_is_connected
-        )
-        try:
-            async for connected in stream:
-                if connected == self.state.connected:
-                    continue
-                self.state.connected = connected
-                self._on_event(
-                    "link_back" if connected else "link_lost",
-                    "autopilot link restored" if connected else "autopilot link lost; waiting for it",
-                )
-                self.state.touch()
-        finally:
-            await stream.aclose()
-
-    def _direct_stream(self, name: str) -> AsyncIterator:
-        direct = self._plugins["direct"]
-        return self._native.stream(direct.subscribe_message, direct.unsubscribe_message, name)
-
-    async def _watch_positions(self) -> None:
-        stream = self._direct_stream("GLOBAL_POSITION_INT")
-        try:
-            async for message in stream:
-                received = time.monotonic()
-                try:
-                    sample = parse_global_position_int(json.loads(message.fields_json), received)
-                except (KeyError, ValueError, TypeError) as exc:
-                    log.debug("unusable GLOBAL_POSITION_INT: %s", exc)
-                    continue
-                latest = self.positions.latest
-                if latest is not None and sample.t < latest.t - CLOCK_RESTART_S:
-                    self.state.reboots += 1
-                    self._on_event(
-                        "vehicle_rebooted",
-                        f"vehicle clock went back from {latest.t:.1f} s to "
-                        f"{sample.t:.1f} s: the autopilot restarted",
-                    )
-                self.positions.add(sample)
-                self.state.on_clock(sample.t)
-                self.clock.observe(sample.t, received)
-                self.state.touch()
-        finally:
-            await stream.aclose()
-
-    async def _watch_heartbeats(self) -> None:
-        stream = self._direct_stream("HEARTBEAT")
-        try:
-            async for message in stream:
-                try:
-                    fields = json.loads(message.fields_json)
-                except ValueError:
-                    continue
-                if self.state.on_heartbeat(fields) and self._target is None:
-                    self._target = (message.system_id, message.component_id)
-                self.state.touch()
-        finally:
-            await stream.aclose()
-
-    async def _watch_direct(self, name: str, handler) -> None:
-        stream = self._direct_stream(name)
-        try:
-            async for message in stream:
-                try:
-                    handler(json.loads(message.fields_json))
-                except (KeyError, ValueError, TypeError) as exc:
-                    log.debug("unusable %s: %s", name, exc)
-                    continue
-                self.state.touch()
-        finally:
-            await stream.aclose()
-
-    def _on_status_text(self, status) -> None:
-        # What the autopilot says (arming refused, failsafes, mission events) belongs in the flight log.
-        kind = getattr(getattr(status, "type", None), "name", "INFO")
-        self._on_event("vehicle", f"vehicle {kind.lower()}: {status.text}")
-        self.state.on_status_text(str(status.text))
 
     @property
     def vehicle_time(self) -> float | None:
@@ -373,39 +218,15 @@ class VehicleLink:
         )
 
     async def command_long(self, command: int, *params: float) -> None:
-        """A COMMAND_LONG to the autopilot (MavlinkDirect: MAVSDK retransmits it), its final ack awaited; a
-        CommandFailed unless MAV_RESULT_ACCEPTED."""
-        from mavsdk.plugins.mavlink_direct import MavlinkMessage
-
-        name = mavlink.enums["MAV_CMD"][command].name
-        if self._target is None:
-            raise CommandFailed(f"{name}", "no autopilot heard yet")
-        values = [float(p) for p in params] + [0.0] * (7 - len(params))
-        fields = {
-            "target_system": self._target[0],
-            "target_component": self._target[1],
-            "command": int(command),
-            "confirmation": 0,
-            **{f"param{i + 1}": value for i, value in enumerate(values)},
-        }
-        message = MavlinkMessage(
-            message_name="COMMAND_LONG",
-            target_system_id=self._target[0],
-            target_component_id=self._target[1],
-            fields_json=json.dumps(fields),
+        """A COMMAND_LONG to the autopilot, its final ack awaited (companion.link.direct_command)."""
+        await command_long(
+            self._native,
+            self._plugins["direct"],
+            self._telemetry.target if self._telemetry else None,
+            command,
+            *params,
+            timeout_s=self.config.command_timeout_s,
         )
-        try:
-            ack = await self._native.blocking(
-                self._plugins["direct"].send_command, message, timeout_s=self.config.command_timeout_s + 1.0
-            )
-        except TimeoutError:
-            raise CommandFailed(name, f"no answer within {self.config.command_timeout_s:.0f} s") from None
-        except Exception as exc:  # noqa: BLE001 - MavlinkDirectError: no final ack
-            raise CommandFailed(name, str(getattr(exc, "_result", exc))) from None
-        result = int(json.loads(ack.fields_json).get("result", -1))
-        if result != mavlink.MAV_RESULT_ACCEPTED:
-            entry = mavlink.enums["MAV_RESULT"].get(result)
-            raise CommandFailed(name, entry.name if entry is not None else str(result))
 
     async def set_speed(self, speed_mps: float) -> float:
         """DO_CHANGE_SPEED (ground speed); returns seconds until the autopilot's ack."""
@@ -505,11 +326,9 @@ class VehicleLink:
         return value * scale if value and value > 0 else None
 
     async def close(self) -> None:
-        tasks, self._tasks = self._tasks, []
-        for task in tasks:
-            task.cancel()
-        if tasks:
-            await asyncio.wait(tasks, timeout=2.0)
+        telemetry, self._telemetry = self._telemetry, None
+        if telemetry is not None:
+            await telemetry.stop()
         plugins, self._plugins = self._plugins, {}
         for plugin in plugins.values():
             try:
