@@ -55,6 +55,7 @@ def config_record(config: TrainConfig) -> dict:
     record["synthetic"] = list(config.synthetic)
     record["val_synthetic"] = list(config.val_synthetic)
     record["init_from"] = None if config.init_from is None else str(config.init_from)
+    record["teacher"] = None if config.teacher is None else str(config.teacher)
     return record
 
 
@@ -91,6 +92,10 @@ def export_checkpoint(checkpoint_path: Path, out_onnx: Path, *, command: str = "
         "class_weights": config.get("class_weights"),
         "soft_labels": config.get("soft_labels"),
         "ema_decay": config.get("ema_decay"),
+        # distillation: the teacher it learned from, its temperature and weight (None: the labels alone)
+        "teacher": config.get("teacher"),
+        "distill_temperature": config.get("distill_temperature") if config.get("teacher") else None,
+        "distill_weight": config.get("distill_weight") if config.get("teacher") else None,
         "data": config.get("data"),
         "synthetic": config.get("synthetic"),
         "exclude_fields": config.get("exclude_fields"),

@@ -43,6 +43,11 @@ class TrainConfig:
     # it, validation scores both and best.pt / the export hold the average: against the +-0.05 swings of
     # weed IoU between epochs of small-batch CPU runs (docs/model.md).
     ema_decay: float | None = None
+    # Distillation (ground_tools.training.distill): a shipped model as the teacher, its targets softened by
+    # `distill_temperature` and weighed `distill_weight` against the true labels' (1 - weight).
+    teacher: Path | None = None
+    distill_temperature: float = 2.0
+    distill_weight: float = 0.7
     seed: int = 0
     exclude_fields: tuple[str, ...] = ()
     val_data: tuple[Path, ...] = ()
@@ -93,5 +98,11 @@ class TrainConfig:
             raise UserError(f"--ema must be in (0, 1), e.g. 0.995; got {self.ema_decay}")
         if self.init_from is not None and self.resume:
             raise UserError("--init-from starts a new run and --resume continues one: pass only one of them")
+        if not (math.isfinite(self.distill_temperature) and self.distill_temperature > 0):
+            raise UserError(f"--distill-temperature must be positive, got {self.distill_temperature}")
+        if not 0 <= self.distill_weight <= 1:
+            raise UserError(f"--distill-weight must be in [0, 1], got {self.distill_weight}")
+        if self.teacher is None and (self.distill_temperature != 2.0 or self.distill_weight != 0.7):
+            raise UserError("--distill-temperature and --distill-weight need a --teacher")
         if self.precision not in ("bf16", "fp32"):
             raise UserError(f"unknown --precision {self.precision!r}; choose bf16 or fp32")

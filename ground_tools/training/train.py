@@ -155,6 +155,20 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
         )
 
     loss_of = training_loss(config, device)
+    teacher = None
+    if config.teacher is not None:
+        from ground_tools.training.distill import distillation_loss, load_teacher
+
+        teacher = load_teacher(config.teacher, device)
+        distilled = distillation_loss(
+            loss_of, temperature=config.distill_temperature, weight=config.distill_weight
+        )
+        logger.info(
+            "distilling from %s (T %g, weight %g on its targets)",
+            config.teacher,
+            config.distill_temperature,
+            config.distill_weight,
+        )
     total_steps = config.epochs * config.steps_per_epoch
     model.train()
     last_epoch = (
@@ -186,8 +200,11 @@ def train(config: TrainConfig, *, progress: ProgressCallback = no_progress) -> d
             y = to_target_tensor(labels, device)
             with torch.autocast(device, dtype=torch.bfloat16, enabled=config.precision == "bf16"):
                 logits = model(x)
+                if teacher is not None:
+                    with torch.no_grad():
+                        teacher_logits = teacher(x).float()
             logits = logits.float()
-            loss = loss_of(logits, y)
+            loss = loss_of(logits, y) if teacher is None else distilled(logits, y, teacher_logits)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()

@@ -166,6 +166,27 @@ def register(subparsers) -> None:
         help="train on each camera pixel's class area fractions (a pixel 40 %% weed, 60 %% soil) rather than "
         "its majority class; validation stays on the majority labels",
     )
+    parser.add_argument(
+        "--teacher",
+        type=Path,
+        metavar="MODEL",
+        help="distil from this shipped model (NAME.pt + NAME.json, e.g. companion/models/default.pt): the "
+        "student learns its tempered probabilities on the same crops beside the true labels",
+    )
+    parser.add_argument(
+        "--distill-temperature",
+        type=float,
+        default=2.0,
+        metavar="T",
+        help="with --teacher: the softmax temperature of both models' targets (default 2)",
+    )
+    parser.add_argument(
+        "--distill-weight",
+        type=float,
+        default=0.7,
+        metavar="W",
+        help="with --teacher: the weight of the teacher's targets, 1 - W on the true labels (default 0.7)",
+    )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
         "--exclude-field",
@@ -284,6 +305,9 @@ def run(args) -> int:
         class_weights=args.class_weights,
         ema_decay=args.ema,
         soft_labels=args.soft_labels,
+        teacher=args.teacher,
+        distill_temperature=args.distill_temperature,
+        distill_weight=args.distill_weight,
         seed=args.seed,
         exclude_fields=tuple(args.exclude_field),
         val_data=tuple(args.val_data),
