@@ -259,3 +259,21 @@ def test_the_companion_says_which_battery_failsafe_acts_first():
     alone = battery_failsafe_note({**params, "BATT_FS_LOW_ACT": 0.0}, 30.0)
     assert "takes no action" in alone and "returns at 30 %, alone" in alone
     assert "unknown" in battery_failsafe_note({}, None)
+
+
+def test_on_ardupilot_the_mode_and_its_name_come_from_the_same_heartbeat():
+    from companion.link.vehicle_state import VehicleState
+
+    state = VehicleState()
+    state.on_heartbeat(heartbeat(common.MAV_AUTOPILOT_ARDUPILOTMEGA, 4))
+    assert (state.mode, state.mode_name) == ("OFFBOARD", "GUIDED")
+    state.on_mode(type("FlightMode", (), {"name": "MISSION"})())  # MAVSDK's, on its own path: not used
+    assert (state.mode, state.mode_name) == ("OFFBOARD", "GUIDED")
+    state.on_heartbeat(heartbeat(common.MAV_AUTOPILOT_ARDUPILOTMEGA, 3))
+    assert (state.mode, state.mode_name) == (MISSION_MODE, "AUTO")
+    state.on_heartbeat(heartbeat(common.MAV_AUTOPILOT_ARDUPILOTMEGA, 7))  # CIRCLE: no MAVSDK name
+    assert (state.mode, state.mode_name) == ("CIRCLE", "CIRCLE")
+    px4 = VehicleState()
+    px4.on_heartbeat(heartbeat(common.MAV_AUTOPILOT_PX4, 0))
+    px4.on_mode(type("FlightMode", (), {"name": "MISSION"})())
+    assert (px4.mode, px4.mode_name) == (MISSION_MODE, MISSION_MODE)

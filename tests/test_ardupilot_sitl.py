@@ -34,6 +34,7 @@ NEEDS_ARDUPILOT = pytest.mark.skipif(not ARDUPILOT_SITL and not IN_CI, reason=NO
 SPEEDUP = 4  # ArduCopter's --speedup: 4x faster, the same flight
 NOMINAL = 3.0
 INSTANCE = 7  # its ports 5830-5833, its link to 14547: off the defaults, and off the PX4 tests' instance 6
+ANY_CAMERA_PORT = "tcp://127.0.0.1:0"  # a free one, named in the ready line: the PX4 tests hold the default
 
 
 def require_ardupilot() -> str:
@@ -82,6 +83,7 @@ def sitl_ardupilot(field: Path, *extra: str, sitl_dir: str | Path, workdir: Path
         "--autopilot-workdir",
         str(workdir),
         *(extra if "--instance" in extra else ("--instance", str(INSTANCE), *extra)),
+        *(() if "--camera" in extra else ("--camera", ANY_CAMERA_PORT)),
         timeout=timeout,
     )
 
@@ -175,6 +177,8 @@ def fly_on_arducopter(
             "--speedup",
             str(SPEEDUP),
             "--exit-on-landed",
+            "--camera",
+            ANY_CAMERA_PORT,
             *sitl_args,
         ],
         stderr=subprocess.PIPE,
@@ -185,6 +189,7 @@ def fly_on_arducopter(
         assert ready.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + instance}"), (
             ready + proc.stderr.read()
         )
+        camera = re.search(r"camera on (tcp://\S+)", ready).group(1)
         if mission_from is not None:
             mission_from(instance)
         done = run_cli(
@@ -192,6 +197,8 @@ def fly_on_arducopter(
             *(("--mission-from-vehicle",) if mission_from is not None else ("--field", str(field))),
             "--connect",
             f"udpin://0.0.0.0:{14540 + instance}",
+            "--camera",
+            camera,
             "--auto-start",
             "--model",
             str(model),
@@ -317,6 +324,8 @@ def test_no_arducopter_outlives_sitl(ardupilot_field, tmp_path):
             str(INSTANCE + 1),
             "--speedup",
             str(SPEEDUP),
+            "--camera",
+            ANY_CAMERA_PORT,
         ],
         stderr=subprocess.PIPE,
         text=True,

@@ -56,6 +56,24 @@ def ardupilot_mode_name(heartbeat: dict) -> str | None:
     return table.get(int(heartbeat.get("custom_mode", -1)))
 
 
+# ArduCopter's modes as MAVSDK names them (its FlightMode), which the flight's logic reads: on ArduPilot both
+# come from the same HEARTBEAT, so the log's name and the logic's mode never disagree. Others keep their name.
+ARDUPILOT_AS_MAVSDK = {
+    "AUTO": "MISSION",
+    "GUIDED": "OFFBOARD",
+    "LOITER": "HOLD",
+    "BRAKE": "HOLD",
+    "RTL": "RETURN_TO_LAUNCH",
+    "SMART_RTL": "RETURN_TO_LAUNCH",
+    "AUTO_RTL": "RETURN_TO_LAUNCH",
+    "LAND": "LAND",
+    "STABILIZE": "STABILIZED",
+    "ALT_HOLD": "ALTCTL",
+    "POSHOLD": "POSCTL",
+    "ACRO": "ACRO",
+}
+
+
 def with_home_item(items: list[MissionItem], home: tuple[float, float, float]) -> list[MissionItem]:
     """The mission as ArduPilot holds it: home (lat, lon, metres AMSL) at item 0, the survey from item 1.
     ArduPilot replaces item 0 with its own home; what is sent there is only a place holder."""

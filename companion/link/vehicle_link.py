@@ -248,7 +248,7 @@ class VehicleLink:
         )
         await self.arm()
         await self.command_long(mavlink.MAV_CMD_MISSION_START, 0, 0)
-        self.state.mode = "MISSION"
+        self.state.mode, self.state.autopilot_mode = "MISSION", "AUTO"  # accepted: AUTO now
         self.state.touch()
 
     async def set_takeoff_altitude(self, altitude_m: float) -> None:

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from pymavlink.dialects.v20 import common as mavlink
 
-from companion.link.autopilot import ARDUPILOT, ardupilot_mode_name, autopilot_of
+from companion.link.autopilot import ARDUPILOT, ARDUPILOT_AS_MAVSDK, ardupilot_mode_name, autopilot_of
 
 
 def gnss_accuracy_m(gps_raw_int: dict) -> float | None:
@@ -127,8 +127,10 @@ class VehicleState:
             return False
         self.autopilot = autopilot
         self.system_status = int(fields.get("system_status", self.system_status))
-        if autopilot == ARDUPILOT:
-            self.autopilot_mode = ardupilot_mode_name(fields)
+        if autopilot == ARDUPILOT:  # the mode and its name from this one message (MAVSDK's mode is ignored)
+            name = ardupilot_mode_name(fields)
+            if name is not None:
+                self.autopilot_mode, self.mode = name, ARDUPILOT_AS_MAVSDK.get(name, name)
         return True
 
     def on_system_time(self, fields: dict) -> None:
@@ -148,7 +150,8 @@ class VehicleState:
     # -- MAVSDK telemetry values ---------------------------------------------------------------------------
 
     def on_mode(self, mode) -> None:
-        self.mode = getattr(mode, "name", str(mode))
+        if self.autopilot != ARDUPILOT:  # on ArduPilot the heartbeat says it (on_heartbeat)
+            self.mode = getattr(mode, "name", str(mode))
 
     def on_armed(self, armed: bool) -> None:
         self.armed = bool(armed)
