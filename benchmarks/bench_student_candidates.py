@@ -69,9 +69,10 @@ def sessions(path: Path, threads: int) -> dict:
         str(path), "CPU", {"PERFORMANCE_HINT": "LATENCY", "INFERENCE_NUM_THREADS": threads}
     )
     request = compiled.create_infer_request()
+    precision = compiled.get_property("INFERENCE_PRECISION_HINT").get_type_name()  # bf16 or f32
     return {
         "onnxruntime fp32": lambda x: ort_session.run(None, {"image": x}),
-        f"openvino {compiled.get_property('INFERENCE_PRECISION_HINT')}": lambda x: request.infer({0: x}),
+        f"openvino {precision}": lambda x: request.infer({0: x}),
     }
 
 

@@ -43,6 +43,17 @@ def _unet_tiny(classes: int):
     )
 
 
+def _unet_mobilenet_v2(classes: int):
+    import segmentation_models_pytorch as smp
+
+    # The CPU student (issue #27): MobileNetV2's inverted residuals and a thin decoder, still five stages up
+    # to full resolution for the 1-3 px weeds; 3.1x faster than v4 on OpenVINO bf16, 2.8x on onnxruntime fp32
+    # (benchmarks/bench_student_candidates.py, AMD EPYC family 26, one thread).
+    return smp.Unet(
+        "mobilenet_v2", encoder_weights=None, decoder_channels=(64, 32, 16, 16, 8), classes=classes
+    )
+
+
 ARCHITECTURES: dict[str, Architecture] = {
     arch.name: arch
     for arch in (
@@ -50,6 +61,12 @@ ARCHITECTURES: dict[str, Architecture] = {
             name="unet-efficientnet-b1",
             description="UNet with an EfficientNet-B1 encoder, as in the paper (default)",
             build=_unet_efficientnet_b1,
+            input_multiple=32,
+        ),
+        Architecture(
+            name="unet-mobilenet-v2",
+            description="UNet with a MobileNetV2 encoder and a (64, 32, 16, 16, 8) decoder: the CPU student",
+            build=_unet_mobilenet_v2,
             input_multiple=32,
         ),
         Architecture(
