@@ -171,7 +171,7 @@ def test_a_few_training_steps_lower_the_loss():
 
 
 def test_unknown_architecture_lists_the_choices():
-    with pytest.raises(UserError, match="unet-efficientnet-b1, unet-tiny"):
+    with pytest.raises(UserError, match="unet-efficientnet-b1, unet-mobilenet-v2, unet-tiny"):
         build_model("resnet-9000")
 
 
