@@ -11,9 +11,10 @@ from companion.perception.segmenter import BACKENDS
 DESCRIPTION = """\
 Fly a survey with adaptive speed. Connects to the autopilot through MAVSDK, waits for a position fix and
 home, uploads the mission (a .plan / .waypoints file, or a field folder planned on the spot) and checks it
-by downloading it, then starts it (--auto-start: arm, take off, AUTO.MISSION) or waits for the pilot to
-start it. For every camera frame it segments the image, computes the coverage ratio cr and confidence cl,
-applies the speed law and sends DO_CHANGE_SPEED while the vehicle flies AUTO.MISSION. Speeds stay within
+by downloading it, then starts it (--auto-start: arm, take off, AUTO.MISSION on PX4; arm in GUIDED,
+MISSION_START into AUTO on ArduPilot, told from its heartbeat) or waits for the pilot to start it. For
+every camera frame it segments the image, computes the coverage ratio cr and confidence cl, applies the
+speed law and sends DO_CHANGE_SPEED while the vehicle flies the mission. Speeds stay within
 [nominal - q, nominal + q]; when frames stop or inference fails it returns to the nominal speed within 2 s.
 Everything goes into a flight log folder that `overfomo stitch` and `overfomo score` read.
 

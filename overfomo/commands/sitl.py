@@ -55,16 +55,19 @@ def parse_param(text: str) -> tuple[str, float]:
 def register(subparsers) -> None:
     parser = subparsers.add_parser(
         "sitl",
-        help="simulate a PX4 multicopter with a camera over a field (MAVLink + camera stream)",
+        help="simulate a multicopter with a camera over a field (MAVLink + camera stream)",
         description=(
-            "Run a simulated PX4 quadrotor that any MAVLink client (MAVSDK, QGroundControl, pymavlink) flies "
+            "Run a simulated quadrotor that any MAVLink client (MAVSDK, QGroundControl, pymavlink) flies "
             "like the real one: missions, commands, parameters and telemetry on UDP, by default sent to "
-            "127.0.0.1:14540 like PX4 SITL (connect with udpin://0.0.0.0:14540). A nadir camera emulated "
-            "from FIELD/orthomosaic.tif streams one frame per simulated second while airborne, blurred by "
-            "the speed, on a TCP stream (see docs/sitl_bridge.md for the wire format). Prints 'sitl ready: "
-            "...' on stderr when it listens."
+            "127.0.0.1:14540 like PX4 SITL (connect with udpin://0.0.0.0:14540). The vehicle is the built-in "
+            "PX4-like one, or a real autopilot's SITL (--autopilot px4-sih: PX4 with SIH; ardupilot-sitl: "
+            "ArduCopter, its TCP SERIAL0 routed to the same UDP ports). A nadir camera emulated from "
+            "FIELD/orthomosaic.tif streams one frame per simulated second while airborne, blurred by the "
+            "speed, on a TCP stream (see docs/sitl_bridge.md for the wire format). Prints 'sitl ready: ...' "
+            "on stderr when it listens (on a real autopilot: once it is ready to arm)."
         ),
-        epilog="Example: overfomo sitl --field fields/demo --speedup 10 --exit-on-landed",
+        epilog="Examples: overfomo sitl --field fields/demo --speedup 10 --exit-on-landed; "
+        "overfomo sitl --field fields/demo --autopilot ardupilot-sitl --speedup 2",
     )
     parser.add_argument(
         "--field", required=True, metavar="DIR", help="field folder with field.geojson and orthomosaic.tif"
