@@ -277,3 +277,14 @@ def test_on_ardupilot_the_mode_and_its_name_come_from_the_same_heartbeat():
     px4.on_heartbeat(heartbeat(common.MAV_AUTOPILOT_PX4, 0))
     px4.on_mode(type("FlightMode", (), {"name": "MISSION"})())
     assert (px4.mode, px4.mode_name) == (MISSION_MODE, MISSION_MODE)
+
+
+def test_a_stalled_mission_is_named_in_the_autopilots_words():
+    from companion.flight.guards import MissionWatchdog
+
+    watchdog = MissionWatchdog(stall_after_s=10.0)
+    assert watchdog.observe(0.0, 4, 20.0, "AUTO") is None
+    assert (
+        watchdog.observe(10.0, 4, 20.0, "AUTO")
+        == "no mission progress for 10 s in AUTO (item 4, 20 m along the path)"
+    )

@@ -64,7 +64,7 @@ class MissionWatchdog:
         """Out of AUTO.MISSION (the pilot, a pause): the clock starts again when the mission does."""
         self._since = None
 
-    def observe(self, t: float, seq: int, along_m: float) -> str | None:
+    def observe(self, t: float, seq: int, along_m: float, mode_name: str = "AUTO.MISSION") -> str | None:
         if self.fired:
             return None
         if self._since is None or self._seq is None or self._along is None:
@@ -77,7 +77,7 @@ class MissionWatchdog:
         if t - self._since >= self.stall_after_s:
             self.fired = True
             return (
-                f"no mission progress for {self.stall_after_s:g} s in AUTO.MISSION "
+                f"no mission progress for {self.stall_after_s:g} s in {mode_name} "
                 f"(item {seq}, {along_m:.0f} m along the path)"
             )
         return None
