@@ -154,6 +154,7 @@ def fly_on_arducopter(
     instance: int,
     *sitl_args: str,
     mission_from=None,
+    mission: Path | None = None,
 ) -> dict:
     """`overfomo sitl --autopilot ardupilot-sitl` at --speedup 4 with `sitl_args`, and the companion flying
     the field on it with nothing but its --connect and --auto-start; (fly, sitl's exit code, the log). With
@@ -194,7 +195,13 @@ def fly_on_arducopter(
             mission_from(instance)
         done = run_cli(
             "fly",
-            *(("--mission-from-vehicle",) if mission_from is not None else ("--field", str(field))),
+            *(
+                ("--mission-from-vehicle",)
+                if mission_from is not None
+                else ("--mission", str(mission))
+                if mission is not None
+                else ("--field", str(field))
+            ),
             "--connect",
             f"udpin://0.0.0.0:{14540 + instance}",
             "--camera",
@@ -421,3 +428,30 @@ def test_mavproxy_owns_the_mission_on_arducopter_home_row_and_all_and_the_compan
     }
     assert survey and set(survey) <= reached, (survey, reached)
     assert any(f.get("adapting") and f["sent"] for f in log.frames)
+
+
+@NEEDS_ARDUPILOT
+@pytest.mark.slow
+def test_a_mission_ending_in_auto_on_arducopter_gets_the_end_action(ardupilot_field, tmp_path, model):
+    """The survey less its final RTL: ArduCopter hovers in AUTO after the last item; the companion sees the
+    mission finished and sends the end action (--on-end rtl), and ArduCopter lands."""
+    from dataclasses import replace
+
+    from pymavlink.dialects.v20 import common as mavlink
+    from sitl_fixtures import planned_survey
+
+    from mission.formats import write_mission
+
+    survey = planned_survey(ardupilot_field, nominal=NOMINAL)
+    assert survey.items[-1].command == mavlink.MAV_CMD_NAV_RETURN_TO_LAUNCH
+    no_return = write_mission(replace(survey, items=survey.items[:-1]), tmp_path / "no-return.plan")
+    flight = fly_on_arducopter(ardupilot_field, tmp_path, model, INSTANCE + 2, mission=no_return)
+    done, log = flight["fly"], flight["log"]
+    assert (done.returncode, flight["sitl"]) == (0, 0), done.stdout[-2000:]
+    kinds = [e["kind"] for e in log.events]
+    finished = kinds.index("mission_finished")
+    modes = [e["mode"] for e in log.events[:finished] if e["kind"] == "mode"]
+    assert modes[-1] == "AUTO"  # ArduCopter stays in AUTO after the last item
+    rtl = kinds.index("rtl")
+    assert rtl > finished and log.events[rtl]["message"] == "return to launch: mission finished"
+    assert "RTL" in [e["mode"] for e in log.events[rtl:] if e["kind"] == "mode"]
