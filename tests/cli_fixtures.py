@@ -16,3 +16,10 @@ def run_cli(*args: str, timeout: float = 300) -> subprocess.CompletedProcess:
         timeout=timeout,
         check=False,
     )
+
+
+def one_line_error(done: subprocess.CompletedProcess, message: str) -> None:
+    """A command refused bad input as the project does: exit 2, one line on stderr holding `message`."""
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode == 2, done.stderr
+    assert len(lines) == 1 and message in lines[0] and "Traceback" not in done.stderr, done.stderr

@@ -409,3 +409,31 @@ class CameraClient:
             pass
         self.sock.close()
         self._thread.join(5)
+
+
+def assert_every_speed_is_the_law(log, nominal: float, q: float = 1.0) -> int:
+    """Replay the default law on a flight log's metrics and check every commanded speed against it; the number
+    of frames checked. A real autopilot does not wait for the companion: a frame that comes late in vehicle
+    time trips the frame watchdog (1.3 s without a usable frame), which sends the nominal and starts the law
+    afresh (a `fallback` event); the replay does the same before the late frame, the first one captured less
+    than a frame before it."""
+    import pytest
+
+    from companion.law.speed_law import OverFomoLaw
+
+    law = OverFomoLaw(nominal, q)
+    resets = sorted(e["t"] for e in log.events if e["kind"] == "fallback" and e["t"] is not None)
+    checked = 0
+    for f in log.frames:
+        while resets and f["t"] > resets[0] - 1.0:
+            resets.pop(0)
+            law.reset()
+        if not f.get("adapting"):
+            continue
+        if f["fallback"] or f["cr"] is None:
+            law.reset()
+            continue
+        assert f["speed_cmd"] == pytest.approx(law.step(f["cr"], f["cl"]), abs=1e-9), f["t"]
+        checked += 1
+    assert any(f["sent"] and f["ack_ms"] is not None for f in log.frames)
+    return checked

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import pytest
 from ci_mode import IN_CI, missing
-from cli_fixtures import run_cli
+from cli_fixtures import one_line_error, run_cli
 
 from mission.synth import write_synthetic_field
 
@@ -88,12 +88,6 @@ def sitl_ardupilot(field: Path, *extra: str, sitl_dir: str | Path, workdir: Path
     )
 
 
-def one_line_error(done, message: str) -> None:
-    lines = done.stderr.strip().splitlines()
-    assert done.returncode == 2, done.stderr
-    assert len(lines) == 1 and message in lines[0] and "Traceback" not in done.stderr, done.stderr
-
-
 # --- bad input: a one-line error, exit 2, nothing left running -------------------------------------------
 
 
@@ -147,18 +141,11 @@ def test_flags_arducopter_has_no_use_for_are_refused(ardupilot_field, tmp_path):
 # --- ArduCopter itself ------------------------------------------------------------------------------------
 
 
-def fly_on_arducopter(
-    field: Path,
-    folder: Path,
-    model: Path,
-    instance: int,
-    *sitl_args: str,
-    mission_from=None,
-    mission: Path | None = None,
-) -> dict:
-    """`overfomo sitl --autopilot ardupilot-sitl` at --speedup 4 with `sitl_args`, and the companion flying
-    the field on it with nothing but its --connect and --auto-start; (fly, sitl's exit code, the log). With
-    `mission_from(instance)` (a ground station uploading it) the companion flies the vehicle's mission."""
+def start_arducopter_sitl(
+    field: Path, workdir: Path, instance: int, *extra: str
+) -> tuple[subprocess.Popen, str]:
+    """`overfomo sitl --autopilot ardupilot-sitl` at --speedup 4 in the background, on a free camera port;
+    (the process, the camera URL of its ready line)."""
     proc = subprocess.Popen(
         [
             sys.executable,
@@ -172,25 +159,41 @@ def fly_on_arducopter(
             "--ardupilot-sitl",
             require_ardupilot(),
             "--autopilot-workdir",
-            str(folder / "ardupilot"),
+            str(workdir),
             "--instance",
             str(instance),
             "--speedup",
             str(SPEEDUP),
-            "--exit-on-landed",
             "--camera",
             ANY_CAMERA_PORT,
-            *sitl_args,
+            *extra,
         ],
         stderr=subprocess.PIPE,
         text=True,
     )
+    ready = proc.stderr.readline()
+    if not ready.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + instance}"):
+        proc.kill()
+        pytest.fail(ready + proc.stderr.read())
+    return proc, re.search(r"camera on (tcp://\S+)", ready).group(1)
+
+
+def fly_on_arducopter(
+    field: Path,
+    folder: Path,
+    model: Path,
+    instance: int,
+    *sitl_args: str,
+    mission_from=None,
+    mission: Path | None = None,
+) -> dict:
+    """`overfomo sitl --autopilot ardupilot-sitl` at --speedup 4 with `sitl_args`, and the companion flying
+    the field on it with nothing but its --connect and --auto-start; (fly, sitl's exit code, the log). With
+    `mission_from(instance)` (a ground station uploading it) the companion flies the vehicle's mission."""
+    proc, camera = start_arducopter_sitl(
+        field, folder / "ardupilot", instance, "--exit-on-landed", *sitl_args
+    )
     try:
-        ready = proc.stderr.readline()
-        assert ready.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + instance}"), (
-            ready + proc.stderr.read()
-        )
-        camera = re.search(r"camera on (tcp://\S+)", ready).group(1)
         if mission_from is not None:
             mission_from(instance)
         done = run_cli(
@@ -279,25 +282,9 @@ def test_arducopter_frames_are_segmented_at_its_true_pose_and_named_in_its_modes
 @NEEDS_ARDUPILOT
 @pytest.mark.slow
 def test_every_speed_commanded_on_arducopter_is_the_law(ardupilot_flight):
-    from companion.law.speed_law import OverFomoLaw
+    from sitl_fixtures import assert_every_speed_is_the_law
 
-    law = OverFomoLaw(NOMINAL, 1.0)
-    log = ardupilot_flight["log"]
-    resets = sorted(e["t"] for e in log.events if e["kind"] == "fallback" and e["t"] is not None)
-    checked = 0
-    for f in log.frames:
-        while resets and f["t"] > resets[0] - 1.0:
-            resets.pop(0)
-            law.reset()
-        if not f.get("adapting"):
-            continue
-        if f["fallback"] or f["cr"] is None:
-            law.reset()
-            continue
-        assert f["speed_cmd"] == pytest.approx(law.step(f["cr"], f["cl"]), abs=1e-9), f["t"]
-        checked += 1
-    assert checked >= 10
-    assert any(f["sent"] and f["ack_ms"] is not None for f in log.frames)
+    assert assert_every_speed_is_the_law(ardupilot_flight["log"], NOMINAL) >= 10
 
 
 @NEEDS_ARDUPILOT
@@ -313,32 +300,7 @@ def test_an_arducopter_log_stitches_and_scores(ardupilot_flight):
 @pytest.mark.slow
 def test_no_arducopter_outlives_sitl(ardupilot_field, tmp_path):
     workdir = tmp_path / "run"
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "overfomo",
-            "sitl",
-            "--field",
-            str(ardupilot_field),
-            "--autopilot",
-            "ardupilot-sitl",
-            "--ardupilot-sitl",
-            require_ardupilot(),
-            "--autopilot-workdir",
-            str(workdir),
-            "--instance",
-            str(INSTANCE + 1),
-            "--speedup",
-            str(SPEEDUP),
-            "--camera",
-            ANY_CAMERA_PORT,
-        ],
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    line = proc.stderr.readline()
-    assert line.startswith("sitl ready"), line + proc.stderr.read()
+    proc, _ = start_arducopter_sitl(ardupilot_field, workdir, INSTANCE + 1)
     assert arducopter_processes(workdir)
     proc.kill()  # SIGKILL: it cannot stop ArduCopter; the kernel's parent-death signal does
     proc.wait(10)

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from ci_mode import IN_CI, missing
-from cli_fixtures import run_cli
+from cli_fixtures import one_line_error, run_cli
 
 from mission.synth import write_synthetic_field
 
@@ -89,12 +89,6 @@ def sitl_px4(field: Path, *extra: str, px4_sitl: str | Path | None = None, workd
         *(extra if "--instance" in extra else ("--instance", str(INSTANCE), *extra)),
         timeout=timeout,
     )
-
-
-def one_line_error(done, message: str) -> None:
-    lines = done.stderr.strip().splitlines()
-    assert done.returncode == 2, done.stderr
-    assert len(lines) == 1 and message in lines[0] and "Traceback" not in done.stderr, done.stderr
 
 
 # --- bad input: a one-line error, exit 2, nothing left running -------------------------------------------
@@ -338,28 +332,9 @@ def test_the_live_view_follows_the_flight_on_px4(px4_flight):
 @NEEDS_PX4
 @pytest.mark.slow
 def test_every_speed_commanded_on_px4_is_the_law_on_the_logged_metrics(px4_flight):
-    from companion.law.speed_law import OverFomoLaw
+    from sitl_fixtures import assert_every_speed_is_the_law
 
-    law = OverFomoLaw(NOMINAL, 1.0)
-    log = px4_flight["log"]
-    # PX4 does not wait for the companion: a frame that comes late in vehicle time trips the frame watchdog
-    # (1.3 s without a usable frame), which sends the nominal and starts the law afresh (a `fallback` event);
-    # the replay does the same before the late frame, the first one captured less than a frame before it.
-    resets = sorted(e["t"] for e in log.events if e["kind"] == "fallback" and e["t"] is not None)
-    checked = 0
-    for f in log.frames:
-        while resets and f["t"] > resets[0] - 1.0:
-            resets.pop(0)
-            law.reset()
-        if not f.get("adapting"):
-            continue
-        if f["fallback"] or f["cr"] is None:
-            law.reset()
-            continue
-        assert f["speed_cmd"] == pytest.approx(law.step(f["cr"], f["cl"]), abs=1e-9), f["t"]
-        checked += 1
-    assert checked >= 10
-    assert any(f["sent"] and f["ack_ms"] is not None for f in px4_flight["log"].frames)
+    assert assert_every_speed_is_the_law(px4_flight["log"], NOMINAL) >= 10
 
 
 # --- the evaluation on PX4 -------------------------------------------------------------------------------
