@@ -33,7 +33,9 @@ NEEDS_ARDUPILOT = pytest.mark.skipif(not ARDUPILOT_SITL and not IN_CI, reason=NO
 
 SPEEDUP = 4  # ArduCopter's --speedup: 4x faster, the same flight
 NOMINAL = 3.0
-INSTANCE = 7  # its ports 5830-5833, its link to 14547: off the defaults, and off the PX4 tests' instance 6
+# Each flight its own instance (ports 5760 + 10 i, its link to 14540 + i), off the defaults and off the PX4
+# tests' instance 6, so that no flight waits on the ports of the one before it
+INSTANCE = 7
 ANY_CAMERA_PORT = "tcp://127.0.0.1:0"  # a free one, named in the ready line: the PX4 tests hold the default
 
 
@@ -372,7 +374,7 @@ def test_mavproxy_owns_the_mission_on_arducopter_home_row_and_all_and_the_compan
         mavproxy.wait_for(r"Flight plan received", 60)
 
     try:
-        flight = fly_on_arducopter(ardupilot_field, tmp_path, model, INSTANCE + 2, mission_from=upload)
+        flight = fly_on_arducopter(ardupilot_field, tmp_path, model, 5, mission_from=upload)
     finally:
         for mavproxy in proxies:
             mavproxy.close()
@@ -407,7 +409,7 @@ def test_a_mission_ending_in_auto_on_arducopter_gets_the_end_action(ardupilot_fi
     survey = planned_survey(ardupilot_field, nominal=NOMINAL)
     assert survey.items[-1].command == mavlink.MAV_CMD_NAV_RETURN_TO_LAUNCH
     no_return = write_mission(replace(survey, items=survey.items[:-1]), tmp_path / "no-return.plan")
-    flight = fly_on_arducopter(ardupilot_field, tmp_path, model, INSTANCE + 2, mission=no_return)
+    flight = fly_on_arducopter(ardupilot_field, tmp_path, model, 4, mission=no_return)
     done, log = flight["fly"], flight["log"]
     assert (done.returncode, flight["sitl"]) == (0, 0), done.stdout[-2000:]
     kinds = [e["kind"] for e in log.events]

@@ -32,6 +32,10 @@ def check_ports_free(udp: Sequence[int] = (), tcp: Sequence[int] = ()) -> None:
     for kind, ports in ((socket.SOCK_STREAM, tcp), (socket.SOCK_DGRAM, udp)):
         for port in ports:
             with socket.socket(socket.AF_INET, kind) as sock:
+                if (
+                    kind == socket.SOCK_STREAM
+                ):  # a port left in TIME_WAIT by the last run is free to listen on
+                    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
                 try:
                     sock.bind(("127.0.0.1", port))
                 except OSError:
