@@ -2,19 +2,23 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
 
-def run_cli(*args: str, timeout: float = 300) -> subprocess.CompletedProcess:
-    """Run `python -m overfomo ARGS`; the result holds the exit code, stdout and stderr as text. The timeout
-    only bounds a hang: under `pytest -n 2` on two loaded cores a stitch or score takes minutes."""
+def run_cli(*args: str, timeout: float = 300, unset: tuple[str, ...] = ()) -> subprocess.CompletedProcess:
+    """Run `python -m overfomo ARGS` (without the environment variables `unset`); the result holds the exit
+    code, stdout and stderr as text. The timeout only bounds a hang: under `pytest -n 2` on two loaded cores a
+    stitch or score takes minutes."""
+    env = {name: value for name, value in os.environ.items() if name not in unset}
     return subprocess.run(
         [sys.executable, "-m", "overfomo", *args],
         capture_output=True,
         text=True,
         timeout=timeout,
         check=False,
+        env=env,
     )
 
 

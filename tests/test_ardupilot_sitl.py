@@ -96,9 +96,15 @@ def sitl_ardupilot(field: Path, *extra: str, sitl_dir: str | Path, workdir: Path
 def test_a_folder_without_arducopter_is_a_one_line_error(ardupilot_field, tmp_path):
     done = sitl_ardupilot(ardupilot_field, sitl_dir=tmp_path, workdir=tmp_path / "run")
     one_line_error(done, "no executable arducopter there")
-    done = run_cli("sitl", "--field", str(ardupilot_field), "--autopilot", "ardupilot-sitl")
-    if not os.environ.get("OVERFOMO_ARDUPILOT_SITL"):
-        one_line_error(done, "no ArduCopter SITL: pass --ardupilot-sitl DIR")
+    done = run_cli(
+        "sitl",
+        "--field",
+        str(ardupilot_field),
+        "--autopilot",
+        "ardupilot-sitl",
+        unset=("OVERFOMO_ARDUPILOT_SITL",),
+    )
+    one_line_error(done, "no ArduCopter SITL: pass --ardupilot-sitl DIR")
 
 
 def test_an_arducopter_that_exits_at_start_is_a_one_line_error(ardupilot_field, tmp_path):
