@@ -9,9 +9,10 @@ OpenVINO int8 (the model's NAME.int8.xml) unfused and fused, int8 with pinned th
 in points, and the largest |cr| and |cl| differences.
 
     taskset -c 1 .venv/bin/python benchmarks/bench_inference.py [--model companion/models/default.onnx]
-        [--runs 20] [--frames 4] [--threads N] [--parts]
+        [--runs 20] [--frames 4] [--threads N] [--parts] [--against MODEL]
 
---parts adds where the time goes: OpenVINO's own per-layer counters for the fp32 graph (one static 480 x 640
+--against MODEL also times MODEL's default path and this model's in turn on the same frames, and prints the
+ratio (issue #27's target: a student's default path 3x v4's). --parts adds where the time goes: OpenVINO's own per-layer counters for the fp32 graph (one static 480 x 640
 graph, the latency hint), summed over the encoder, each decoder block and the segmentation head, and by
 layer type.
 """
@@ -193,6 +194,13 @@ def main() -> int:
         help="inference threads (default: the CPUs this process may run on)",
     )
     parser.add_argument("--parts", action="store_true", help="also print the time by network part (OpenVINO)")
+    parser.add_argument(
+        "--against",
+        type=Path,
+        metavar="MODEL",
+        help="also time MODEL's default path and this model's, frame by frame in turn, and print the ratio "
+        "(e.g. a student against companion/models/default.onnx)",
+    )
     args = parser.parse_args()
 
     cpu, isa = cpu_description()
@@ -248,7 +256,26 @@ def main() -> int:
         )
     if args.parts:
         print_parts(args.model, args.threads)
+    if args.against is not None:
+        print_against(args.model, args.against, images, args.runs, args.threads)
     return 0
+
+
+def print_against(model: Path, baseline: Path, images: list[np.ndarray], runs: int, threads: int) -> None:
+    """Both models' default paths timed in turn on the same frames (a busy machine slows both alike)."""
+    mine, theirs = load_segmenter(model, threads=threads), load_segmenter(baseline, threads=threads)
+    times: dict[str, list[float]] = {"mine": [], "theirs": []}
+    for run in range(runs):
+        image = images[run % len(images)]
+        for name, segmenter in (("mine", mine), ("theirs", theirs)):
+            started = time.perf_counter()
+            segmenter.metrics(image)
+            times[name].append(time.perf_counter() - started)
+    ms_mine, ms_theirs = (1000 * statistics.median(times[k]) for k in ("mine", "theirs"))
+    print(
+        f"default paths in turn, median of {runs} frames: {model} ({mine.backend}) {ms_mine:.1f} ms, "
+        f"{baseline} ({theirs.backend}) {ms_theirs:.1f} ms: {ms_theirs / ms_mine:.2f}x as fast"
+    )
 
 
 if __name__ == "__main__":
