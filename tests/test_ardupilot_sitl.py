@@ -425,3 +425,51 @@ def test_a_mission_ending_in_auto_on_arducopter_gets_the_end_action(ardupilot_fi
     rtl = kinds.index("rtl")
     assert rtl > finished and log.events[rtl]["message"] == "return to launch: mission finished"
     assert "RTL" in [e["mode"] for e in log.events[rtl:] if e["kind"] == "mode"]
+
+
+@NEEDS_ARDUPILOT
+@pytest.mark.slow
+def test_a_stop_while_arducopter_gets_ready_ends_sitl_at_once(ardupilot_field, tmp_path):
+    """SIGTERM (as Ctrl-C) in the 40 simulated seconds before ArduCopter is ready: `sitl` ends within
+    seconds, exit 0, and ArduCopter with it."""
+    import signal
+
+    workdir = tmp_path / "run"
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "overfomo",
+            "sitl",
+            "--field",
+            str(ardupilot_field),
+            "--autopilot",
+            "ardupilot-sitl",
+            "--ardupilot-sitl",
+            require_ardupilot(),
+            "--autopilot-workdir",
+            str(workdir),
+            "--instance",
+            "3",
+            "--speedup",
+            "1",
+            "--camera",
+            ANY_CAMERA_PORT,
+        ],
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 30
+    while (
+        not (workdir / "arducopter.log").exists() or "SERIAL1" not in (workdir / "arducopter.log").read_text()
+    ):
+        assert proc.poll() is None and time.monotonic() < deadline, proc.stderr.read()
+        time.sleep(0.1)
+    stopped_at = time.monotonic()
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(15) == 0, proc.stderr.read()
+    assert time.monotonic() - stopped_at < 10 and "sitl ready" not in proc.stderr.read()
+    deadline = time.monotonic() + 10
+    while arducopter_processes(workdir) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert arducopter_processes(workdir) == []

@@ -135,15 +135,24 @@ class RealSitlRun:
             encoding=self.config.encoding,
             source=self.autopilot.source,
         )
-        try:
-            close_truth = await self.autopilot.connect(self.camera, self.process)
-        except BaseException:
+        # getting ready can take a while (ArduCopter: its EKF, 40 simulated seconds): a stop ends it too
+        connecting = asyncio.ensure_future(self.autopilot.connect(self.camera, self.process))
+        stopped = asyncio.ensure_future(stop.wait())
+        await asyncio.wait({connecting, stopped}, return_when=asyncio.FIRST_COMPLETED)
+        if not connecting.done():
+            connecting.cancel()
+            await asyncio.wait({connecting})
+        if connecting.cancelled() or connecting.exception() is not None:
+            stopped.cancel()
             await self.server.close()
-            raise
+            if connecting.cancelled():
+                self._end(0, "stopped before the autopilot was ready")
+                return
+            raise connecting.exception()
+        close_truth = connecting.result()
         if self.on_ready is not None:
             self.on_ready(self.ready_line())
         took_off = False
-        stopped = asyncio.ensure_future(stop.wait())
         try:
             while not stop.is_set():
                 await asyncio.wait({stopped}, timeout=POLL_S)
