@@ -183,6 +183,7 @@ def start_arducopter_sitl(
     if not ready.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + instance}"):
         proc.kill()
         pytest.fail(ready + proc.stderr.read())
+    assert ready.rstrip().endswith(f"fly with --connect udpin://0.0.0.0:{14540 + instance}"), ready
     return proc, re.search(r"camera on (tcp://\S+)", ready).group(1)
 
 

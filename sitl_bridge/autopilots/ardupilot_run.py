@@ -160,5 +160,5 @@ class ArduCopterSitl:
             f"sitl ready: mavlink -> udpout://127.0.0.1:{ports.api_remote}, "
             f"udpout://127.0.0.1:{ports.gcs_remote}, camera on {camera_url} (ArduCopter SITL, instance "
             f"{self.config.instance}, speedup {self.config.speedup:g}; log "
-            f"{self.config.workdir / 'arducopter.log'})"
+            f"{self.config.workdir / 'arducopter.log'}); fly with --connect udpin://0.0.0.0:{ports.api_remote}"
         )

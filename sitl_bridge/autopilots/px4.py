@@ -206,5 +206,6 @@ class Px4Sih:
         return (
             f"sitl ready: mavlink -> udpout://127.0.0.1:{ports.api_remote}, "
             f"udpout://127.0.0.1:{ports.gcs_remote}, camera on {camera_url} (PX4 SITL, SIH, instance "
-            f"{self.config.instance}; log {self.config.workdir / 'px4.log'})"
+            f"{self.config.instance}; log {self.config.workdir / 'px4.log'}); fly with --connect "
+            f"udpin://0.0.0.0:{ports.api_remote}"
         )
