@@ -149,36 +149,39 @@ def test_flags_arducopter_has_no_use_for_are_refused(ardupilot_field, tmp_path):
 # --- ArduCopter itself ------------------------------------------------------------------------------------
 
 
+def sitl_command(
+    field: Path, workdir: Path, instance: int, *extra: str, speedup: float = SPEEDUP
+) -> list[str]:
+    """`overfomo sitl --autopilot ardupilot-sitl` over `field` on a free camera port."""
+    return [
+        sys.executable,
+        "-m",
+        "overfomo",
+        "sitl",
+        "--field",
+        str(field),
+        "--autopilot",
+        "ardupilot-sitl",
+        "--ardupilot-sitl",
+        require_ardupilot(),
+        "--autopilot-workdir",
+        str(workdir),
+        "--instance",
+        str(instance),
+        "--speedup",
+        f"{speedup:g}",
+        "--camera",
+        ANY_CAMERA_PORT,
+        *extra,
+    ]
+
+
 def start_arducopter_sitl(
     field: Path, workdir: Path, instance: int, *extra: str
 ) -> tuple[subprocess.Popen, str]:
-    """`overfomo sitl --autopilot ardupilot-sitl` at --speedup 4 in the background, on a free camera port;
-    (the process, the camera URL of its ready line)."""
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "overfomo",
-            "sitl",
-            "--field",
-            str(field),
-            "--autopilot",
-            "ardupilot-sitl",
-            "--ardupilot-sitl",
-            require_ardupilot(),
-            "--autopilot-workdir",
-            str(workdir),
-            "--instance",
-            str(instance),
-            "--speedup",
-            str(SPEEDUP),
-            "--camera",
-            ANY_CAMERA_PORT,
-            *extra,
-        ],
-        stderr=subprocess.PIPE,
-        text=True,
-    )
+    """`sitl_command` at --speedup 4 in the background, ready; (the process, the camera URL of its ready
+    line)."""
+    proc = subprocess.Popen(sitl_command(field, workdir, instance, *extra), stderr=subprocess.PIPE, text=True)
     ready = proc.stderr.readline()
     if not ready.startswith(f"sitl ready: mavlink -> udpout://127.0.0.1:{14540 + instance}"):
         proc.kill()
@@ -437,28 +440,7 @@ def test_a_stop_while_arducopter_gets_ready_ends_sitl_at_once(ardupilot_field, t
 
     workdir = tmp_path / "run"
     proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "overfomo",
-            "sitl",
-            "--field",
-            str(ardupilot_field),
-            "--autopilot",
-            "ardupilot-sitl",
-            "--ardupilot-sitl",
-            require_ardupilot(),
-            "--autopilot-workdir",
-            str(workdir),
-            "--instance",
-            "3",
-            "--speedup",
-            "1",
-            "--camera",
-            ANY_CAMERA_PORT,
-        ],
-        stderr=subprocess.PIPE,
-        text=True,
+        sitl_command(ardupilot_field, workdir, 3, speedup=1), stderr=subprocess.PIPE, text=True
     )
     deadline = time.monotonic() + 30
     while (

@@ -50,7 +50,12 @@ from companion.flight.preflight import (
 from companion.flight.takeoff import StartFailed, take_off_for
 from companion.law.control import MISSION_MODE, SpeedPlanner
 from companion.law.file import LoadedLaw
-from companion.link.autopilot import ARDUPILOT, BATTERY_FAILSAFE_PARAMS, battery_failsafe_note
+from companion.link.autopilot import (
+    ARDUPILOT,
+    BATTERY_FAILSAFE_PARAMS,
+    battery_failsafe_note,
+    mission_mode_name,
+)
 from companion.link.connection_url import LinkError, check_connection_url
 from companion.link.mavsdk_native import CommandFailed
 from companion.link.mission_transfer import download_vehicle_mission, to_mavsdk_item, upload_and_verify
@@ -346,8 +351,8 @@ class Flight:
                 events("resume_failed", f"could not set the mission to item {resume_at}: {exc}")
                 return self._finish(f"resume failed: {exc}", EXIT_ABORTED)
         if not self.config.auto_start:
-            mission_mode = "AUTO" if link.state.autopilot == ARDUPILOT else "AUTO.MISSION"
-            events("waiting", f"mission uploaded: waiting for the pilot to start it ({mission_mode})")
+            mode = mission_mode_name(link.state.autopilot)
+            events("waiting", f"mission uploaded: waiting for the pilot to start it ({mode})")
             if not await pipeline.wait_until(lambda s: s.mode == MISSION_MODE, self.config.start_timeout_s):
                 return self._finish(
                     f"the pilot did not start the mission within {self.config.start_timeout_s:.0f} s",

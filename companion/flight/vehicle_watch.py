@@ -14,7 +14,7 @@ from pymavlink.dialects.v20 import common as mavlink
 
 from companion.flight.guards import HOLD, RTL, along_path_m, battery_verdict, mission_rejection_text
 from companion.law.control import MISSION_MODE, remaining_path_m
-from companion.link.autopilot import ARDUPILOT
+from companion.link.autopilot import mission_mode_name
 
 log = logging.getLogger(__name__)
 
@@ -138,8 +138,9 @@ class VehicleWatch:
             here = self._here()
             if here is not None:
                 along = along_path_m(self._remaining_m(here, state.mission_current), self._path_m)
-                mode_name = "AUTO" if state.autopilot == ARDUPILOT else "AUTO.MISSION"
-                reason = self.watchdog.observe(t, state.mission_current, along, mode_name)
+                reason = self.watchdog.observe(
+                    t, state.mission_current, along, mission_mode_name(state.autopilot)
+                )
                 if reason:
                     await self._stall(reason)
                     return

@@ -74,6 +74,11 @@ ARDUPILOT_AS_MAVSDK = {
 }
 
 
+def mission_mode_name(autopilot: str | None) -> str:
+    """The mode a mission flies in, as the autopilot calls it."""
+    return "AUTO" if autopilot == ARDUPILOT else "AUTO.MISSION"
+
+
 def with_home_item(items: list[MissionItem], home: tuple[float, float, float]) -> list[MissionItem]:
     """The mission as ArduPilot holds it: home (lat, lon, metres AMSL) at item 0, the survey from item 1.
     ArduPilot replaces item 0 with its own home; what is sent there is only a place holder."""

@@ -44,9 +44,8 @@ def reported_clock(current: float | None, reported: float) -> float | None:
 class VehicleState:
     connected: bool = False
     autopilot: str | None = None  # PX4 or ArduPilot (companion.link.autopilot), from its HEARTBEAT
-    mode: str = (
-        "UNKNOWN"  # MAVSDK's flight mode (MISSION, HOLD, RETURN_TO_LAUNCH, ...): what the flight reads
-    )
+    # MAVSDK's flight mode (MISSION, HOLD, RETURN_TO_LAUNCH, ...): what the flight's logic reads
+    mode: str = "UNKNOWN"
     autopilot_mode: str | None = None  # the autopilot's own name for it where it differs (ArduPilot's AUTO)
     armed: bool = False
     in_air: bool = False

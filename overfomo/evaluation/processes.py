@@ -177,13 +177,16 @@ class RealVehicle:
     autopilot: str  # px4-sih | ardupilot-sitl
     sitl_dir: Path  # PX4's bin/px4 and etc/, or ArduCopter's arducopter and copter.parm
     instance: int = 0
-    speed_factor: float = (
-        1.0  # PX4_SIM_SPEED_FACTOR or ArduCopter's --speedup: neither waits for the companion
-    )
+    # PX4_SIM_SPEED_FACTOR or ArduCopter's --speedup: neither waits for the companion
+    speed_factor: float = 1.0
 
     @property
     def api_port(self) -> int:
-        return 14540 + self.instance  # both autopilots' (sitl_bridge.autopilots: Px4Ports, ArduPilotPorts)
+        from sitl_bridge.autopilots.ardupilot import ArduPilotPorts
+        from sitl_bridge.autopilots.px4 import Px4Ports
+
+        ports = Px4Ports if self.autopilot == "px4-sih" else ArduPilotPorts
+        return ports(self.instance).api_remote
 
     @property
     def dir_flag(self) -> str:

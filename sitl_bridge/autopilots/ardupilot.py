@@ -19,6 +19,7 @@ from pathlib import Path
 
 from mission.errors import UserError
 from sitl_bridge.autopilots.process import SitlProcess, check_ports_free
+from sitl_bridge.autopilots.px4 import DEFAULT_BATTERY_MINUTES, MAX_INSTANCE  # the same for both autopilots
 from sitl_bridge.dialect import ardupilotmega, mavlink
 
 BINARY = "arducopter"
@@ -26,7 +27,6 @@ DEFAULTS_FILE = "copter.parm"
 OVERRIDES_FILE = "overfomo.parm"  # written in the work folder: ours, read after copter.parm
 # SERIAL0 is waiting for its client: the process is up (its EKF and GPS are ready some 40 simulated s later)
 LISTENING_LINE = r"Waiting for connection"
-MAX_INSTANCE = 9  # as for PX4: an evaluation's instances stay within 0-9
 DEFAULT_READY_TIMEOUT_S = 120.0  # GPS, EKF and pre-arm checks: 41 simulated s after start
 # ArduCopter SITL's battery (SIM_BATT_*, BATT_MONITOR 4 in copter.parm) draws what its motors draw: 26.8-27.1
 # A with its default quad, hovering and surveying at 3-6 m/s (BATTERY_STATUS.current_battery, 2026-12-24):
@@ -76,7 +76,7 @@ class ArduCopterConfig:
     home: tuple[float, float, float]  # lat, lon, metres above mean sea level
     instance: int = 0
     speedup: float = 1.0
-    battery_minutes: float = 25.0
+    battery_minutes: float = DEFAULT_BATTERY_MINUTES
     params: dict[str, float] = field(default_factory=dict)
     ready_timeout_s: float = DEFAULT_READY_TIMEOUT_S
 
@@ -172,11 +172,7 @@ def start_arducopter(config: ArduCopterConfig, *, tcp_ports: tuple[int, ...] = (
         log_name="arducopter.log",
         name="ArduCopter SITL",
     ).start()
-    try:
-        process.wait_for_line(LISTENING_LINE, min(config.ready_timeout_s, 30.0))
-    except BaseException:  # Ctrl-C while it starts, too: nothing left running
-        process.stop()
-        raise
+    process.wait_for_line(LISTENING_LINE, min(config.ready_timeout_s, 30.0))  # stopped if it fails
     return process
 
 

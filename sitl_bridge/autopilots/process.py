@@ -87,18 +87,22 @@ class SitlProcess:
 
     def wait_for_line(self, pattern: str, timeout_s: float) -> None:
         """Until its log holds `pattern` (a regex); a UserError if it exits first or is not there within
-        timeout_s, once it is stopped."""
-        regex = re.compile(pattern)
+        timeout_s, once it is stopped. Interrupted (Ctrl-C while it boots), it is stopped too."""
+        try:
+            self._wait_for_line(re.compile(pattern), timeout_s)
+        except BaseException:
+            self.stop()
+            raise
+
+    def _wait_for_line(self, regex: re.Pattern, timeout_s: float) -> None:
         deadline = time.monotonic() + timeout_s
         while not regex.search(self.log_text()):
             if not self.running():
                 code = self._proc.returncode if self._proc else None
-                self.stop()
                 raise UserError(
                     f"{self.name} exited at start (exit {code}): {self.log_tail()} (log {self.log_path})"
                 )
             if time.monotonic() > deadline:
-                self.stop()
                 raise UserError(
                     f"{self.name} was not ready within {timeout_s:.0f} s: {self.log_tail()} (log {self.log_path})"
                 )

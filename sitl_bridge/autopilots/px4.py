@@ -168,11 +168,7 @@ def start_px4(config: Px4SihConfig, *, tcp_ports: tuple[int, ...] = ()) -> SitlP
         log_name="px4.log",
         name="PX4 SITL",
     ).start()
-    try:
-        process.wait_for_line(READY_LINE, config.ready_timeout_s)
-    except BaseException:  # Ctrl-C while it boots, too: nothing left running
-        process.stop()
-        raise
+    process.wait_for_line(READY_LINE, config.ready_timeout_s)  # stopped if it fails or is interrupted
     return process
 
 
